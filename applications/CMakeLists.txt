@@ -1,0 +1,1 @@
+# Solvers (gcsphSolve comes with the fluid-solver issue)

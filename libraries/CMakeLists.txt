@@ -1,0 +1,3 @@
+# Libraries, one direction of dependency: core -> parallel -> geometry -> particles -> sph -> solids -> io
+add_subdirectory(core)
+add_subdirectory(parallel)
