@@ -31,6 +31,9 @@ struct FieldHeader {
 };
 
 // Writers: write to `file` (the caller makes the folder). `location` goes in the header.
+// ascii numbers are std::to_chars' shortest form, which reads back to the same bits.
+// Throw an Error if a value is not finite (fields must be finite, as the readers demand),
+// if the file name is not one word (it is the header's object) or if writing fails.
 void writeScalarField(const std::filesystem::path& file, std::span<const double> values, WriteFormat format,
                       const std::string& location = {});
 void writeVectorField(const std::filesystem::path& file, std::span<const Vector> values, WriteFormat format,

@@ -9,8 +9,7 @@
 
 namespace gcsph::parallel {
 
-template <class T>
-struct Span {
+template <class T> struct Span {
   T* ptr = nullptr;
   Index n = 0;
 
@@ -20,8 +19,10 @@ struct Span {
   GCSPH_HD bool empty() const { return n == 0; }
   GCSPH_HD T* begin() const { return ptr; }
   GCSPH_HD T* end() const { return ptr + n; }
-  // A read-only view of the same memory.
-  GCSPH_HD operator Span<const T>() const { return Span<const T>{ptr, n}; }
+  // A read-only view of the same memory (only for Span<non-const T>: a conversion of
+  // Span<const T> to itself would be dead code, which nvcc warns about).
+  template <class U = T>
+  requires(!std::is_const_v<U>) GCSPH_HD operator Span<const U>() const { return Span<const U>{ptr, n}; }
 };
 
-}  // namespace gcsph::parallel
+} // namespace gcsph::parallel

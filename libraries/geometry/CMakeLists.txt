@@ -1,0 +1,3 @@
+gcsph_add_library(geometry
+  SOURCES BoxDomain.cpp BoxDomainReader.cpp BoxLattice.cpp
+  DEPENDS gcsph::core gcsph::parallel Eigen3::Eigen)

@@ -1,0 +1,123 @@
+// A kernel source (KERNEL_SOURCES): compiled by nvcc when the CUDA back-end is built, so
+// that reorder's gather runs on either back-end from this one source.
+#include "particles/ParticleStore.hpp"
+
+#include "parallel/Macros.hpp"
+#include "parallel/ParallelFor.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace gcsph::particles {
+
+namespace detail {
+// dst[i] = src[permutation[i]]. A named functor rather than a lambda: nvcc restricts
+// extended lambdas inside member functions of class templates.
+template <class T>
+struct Gather {
+  parallel::Span<T> dst;
+  parallel::Span<const T> src;
+  parallel::Span<const Index> permutation;
+
+  GCSPH_HD void operator()(Index i) const { dst[i] = src[permutation[i]]; }
+};
+
+template <class T>
+void gather(const parallel::Exec& exec, const parallel::DeviceArray<Index>& permutation,
+            parallel::DeviceArray<T>& field, parallel::DeviceArray<T>& scratch)
+{
+  scratch.resize(field.size());
+  parallel::parallelFor(exec, field.size(), Gather<T>{scratch.view(), field.cview(), permutation.cview()});
+  field.swap(scratch);
+  scratch.resize(0);  // keeps the allocation for the next reorder
+}
+}  // namespace detail
+
+template <class Real>
+ParticleStore<Real>::ParticleStore(parallel::Backend space, Index n)
+    : space_(space), position_(space), velocity_(space), normal_(space), rho_(space), p_(space), mass_(space),
+      area_(space), kind_(space), bodyId_(space), scratchVec_(space), scratchReal_(space), scratchKind_(space),
+      scratchLabel_(space)
+{
+  resize(n);
+}
+
+template <class Real>
+ParticleStore<Real>::ParticleStore(const ParticleStore& other, parallel::Backend space) : ParticleStore(space, 0)
+{
+  assign(other);
+}
+
+template <class Real>
+void ParticleStore<Real>::resize(Index n)
+{
+  if (n < 0) throw std::invalid_argument("ParticleStore::resize: negative particle count " + std::to_string(n));
+  position_.resize(n);
+  velocity_.resize(n);
+  normal_.resize(n);
+  rho_.resize(n);
+  p_.resize(n);
+  mass_.resize(n);
+  area_.resize(n);
+  kind_.resize(n);
+  bodyId_.resize(n);
+  n_ = n;
+}
+
+template <class Real>
+void ParticleStore<Real>::assign(const ParticleStore& src)
+{
+  if (&src == this) return;
+  position_.assign(src.position_);
+  velocity_.assign(src.velocity_);
+  normal_.assign(src.normal_);
+  rho_.assign(src.rho_);
+  p_.assign(src.p_);
+  mass_.assign(src.mass_);
+  area_.assign(src.area_);
+  kind_.assign(src.kind_);
+  bodyId_.assign(src.bodyId_);
+  n_ = src.n_;
+}
+
+template <class Real>
+void ParticleStore<Real>::reorder(const parallel::Exec& exec, const Array<Index>& permutation)
+{
+  if (permutation.size() != n_)
+    throw std::invalid_argument("ParticleStore::reorder: the permutation has " + std::to_string(permutation.size()) +
+                                " entries for " + std::to_string(n_) + " particles");
+  if (permutation.space() != space_ || exec.backend != space_)
+    throw std::invalid_argument(
+        std::string("ParticleStore::reorder: the store lives in ") + std::string(parallel::backendName(space_)) +
+        " memory, the permutation in " + std::string(parallel::backendName(permutation.space())) +
+        " memory, and the kernel would run on " + std::string(parallel::backendName(exec.backend)) +
+        "; all three must match");
+  detail::gather(exec, permutation, position_, scratchVec_);
+  detail::gather(exec, permutation, velocity_, scratchVec_);
+  detail::gather(exec, permutation, normal_, scratchVec_);
+  detail::gather(exec, permutation, rho_, scratchReal_);
+  detail::gather(exec, permutation, p_, scratchReal_);
+  detail::gather(exec, permutation, mass_, scratchReal_);
+  detail::gather(exec, permutation, area_, scratchReal_);
+  detail::gather(exec, permutation, kind_, scratchKind_);
+  detail::gather(exec, permutation, bodyId_, scratchLabel_);
+}
+
+template <class Real>
+typename ParticleStore<Real>::View ParticleStore<Real>::view()
+{
+  return View{n_,           position_.view(), velocity_.view(), rho_.view(),   p_.view(),
+              mass_.view(), kind_.view(),     normal_.view(),   area_.view(), bodyId_.view()};
+}
+
+template <class Real>
+typename ParticleStore<Real>::ConstView ParticleStore<Real>::view() const
+{
+  return ConstView{n_,            position_.cview(), velocity_.cview(), rho_.cview(),   p_.cview(),
+                   mass_.cview(), kind_.cview(),     normal_.cview(),   area_.cview(), bodyId_.cview()};
+}
+
+template class ParticleStore<float>;
+template class ParticleStore<double>;
+
+}  // namespace gcsph::particles

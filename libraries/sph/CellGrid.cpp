@@ -1,0 +1,85 @@
+#include "sph/CellGrid.hpp"
+
+#include "core/Error.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace gcsph::sph {
+
+template <class Real>
+CellGrid<Real> CellGrid<Real>::make(const PeriodicBox<Real>& box, Real supportRadius, Real skinFraction)
+{
+  if (!(supportRadius > Real(0)) || !std::isfinite(supportRadius)) {
+    std::ostringstream os;
+    os << "neighbour search: the support radius must be positive and finite, got " << supportRadius
+       << " (check the kernel support and delta0 in system/sphSchemes and system/particleDict)";
+    throw core::Error(os.str());
+  }
+  if (!(skinFraction >= Real(0)) || !std::isfinite(skinFraction)) {
+    std::ostringstream os;
+    os << "neighbour search: the skin fraction must be >= 0, got " << skinFraction;
+    throw core::Error(os.str());
+  }
+  static constexpr char axisName[3] = {'x', 'y', 'z'};
+  const Real target = supportRadius * (Real(1) + skinFraction);
+  CellGrid g;
+  g.box = box;
+  g.supportRadius = supportRadius;
+  double cells = 1.0;
+  for (int k = 0; k < 3; ++k) {
+    const Real l = box.length[k];
+    if (!(l >= Real(0)) || !std::isfinite(l) || !std::isfinite(box.lower[k])) {
+      std::ostringstream os;
+      os << "neighbour search: the domain box has length " << l << " and lower corner " << box.lower[k]
+         << " along " << axisName[k] << "; lengths must be finite and >= 0 (check the domain box in "
+         << "system/particleDict)";
+      throw core::Error(os.str());
+    }
+    if (box.periodic[k]) {
+      if (l < supportRadius) {
+        std::ostringstream os;
+        os << "neighbour search: the periodic length along " << axisName[k] << " (" << l
+           << ") is smaller than the support radius (" << supportRadius
+           << "): a particle would interact with several images of the same neighbour. Make the "
+           << "periodic domain at least one support radius long or make that axis non-periodic";
+        throw core::Error(os.str());
+      }
+      // Cells tile the period exactly; floor() >= 1 because l >= R. If target > l (only
+      // with a skin) the one cell is l wide, which is >= R, but the skin is then smaller.
+      const double n = std::max(1.0, std::floor(static_cast<double>(l) / static_cast<double>(target)));
+      cells *= n;
+      if (cells > double(std::numeric_limits<Index>::max() - 2)) break;
+      g.dims[k] = static_cast<int>(n);
+      g.cellSize[k] = static_cast<Real>(static_cast<double>(l) / n);
+      // Rounding of l / n may fall a hair below R: then use one cell fewer.
+      if (g.cellSize[k] < supportRadius && g.dims[k] > 1) {
+        --g.dims[k];
+        g.cellSize[k] = static_cast<Real>(static_cast<double>(l) / g.dims[k]);
+      }
+      g.origin[k] = box.lower[k];
+    } else {
+      const double n = std::ceil(static_cast<double>(l) / static_cast<double>(target)) + 2.0;
+      cells *= n;
+      if (cells > double(std::numeric_limits<Index>::max() - 2)) break;
+      g.dims[k] = static_cast<int>(n);
+      g.cellSize[k] = target;
+      g.origin[k] = box.lower[k] - target;
+    }
+    g.invCellSize[k] = Real(1) / g.cellSize[k];
+  }
+  if (cells > double(std::numeric_limits<Index>::max() - 2)) {
+    std::ostringstream os;
+    os << "neighbour search: the domain box (" << box.length[0] << " x " << box.length[1] << " x " << box.length[2]
+       << ") needs more than 2^31 cells of size " << target
+       << "; shrink the domain box in system/particleDict to the region particles can reach";
+    throw core::Error(os.str());
+  }
+  return g;
+}
+
+template struct CellGrid<float>;
+template struct CellGrid<double>;
+
+}  // namespace gcsph::sph

@@ -1,0 +1,91 @@
+#pragma once
+// CellWalkView<Real>: a neighbour view (the neighbour-view contract, see
+// CsrNeighbourView.hpp) that walks the cells around a particle of a cell-linked list
+// (CellList.hpp) instead of reading a stored list. Trivially copyable; captured by value
+// in kernels.
+//
+// Positions are in SORTED order (the caller reordered them by the list's permutation).
+// A particle's cell is the one it was binned into at the last sort (keys[i]), not one
+// recomputed from its current position: with cells wider than R by a skin, a particle may
+// move up to skin/2 between sorts and every pair within R is still found
+// (NeighbourSearch::needsResort).
+//
+// Order: cells in increasing linear index (z, then y, then x ascending, each axis's cells
+// deduplicated for periodic axes of fewer than 3 cells: CellGrid::neighbourCells), and
+// within a cell in sorted order. Because sorted order IS ascending key order, j comes out
+// in ascending sorted-array index, the same order as the CSR list. Runs of cells adjacent
+// along x are contiguous in the sorted arrays and are read as one range.
+#include "parallel/Index.hpp"
+#include "parallel/Macros.hpp"
+#include "parallel/Span.hpp"
+#include "parallel/Vec3.hpp"
+#include "sph/CellGrid.hpp"
+
+#include <cstdint>
+
+namespace gcsph::sph {
+
+template <class Real>
+struct CellWalkView {
+  CellGrid<Real> grid{};
+  parallel::Span<const Vec3<Real>> positions{};  // sorted order
+  parallel::Span<const std::uint32_t> keys{};    // cell of each sorted particle, ascending
+  parallel::Span<const Index> cellStart{};       // cellCount + 1 offsets into the sorted arrays
+  Real radius2 = 0;                              // R^2
+
+  GCSPH_HD Index size() const { return positions.size(); }
+
+  // f(j, rij, r2) for every j != i with r2 = |rij|^2 < R^2, rij = x_i - x_j (minimum image).
+  template <class F>
+  GCSPH_HD void forEachNeighbour(Index i, F&& f) const
+  {
+    int c[3];
+    grid.split(keys[i], c);
+    walk(c, positions[i], i, f);
+  }
+
+  // f(j, x - x_j, r2) for every particle j with r2 < R^2. A non-finite x has no neighbours;
+  // x may lie outside the grid (its nearest cells are walked).
+  template <class F>
+  GCSPH_HD void forEachNeighbourOfPoint(const Vec3<Real>& x, F&& f) const
+  {
+    int c[3];
+    for (int k = 0; k < 3; ++k) {
+      if (!(x[k] - x[k] == Real(0))) return;
+      c[k] = grid.coordinate(k, x[k]);
+    }
+    walk(c, x, Index(-1), f);
+  }
+
+private:
+  template <class F>
+  GCSPH_HD void walk(const int c[3], const Vec3<Real>& x, Index self, F& f) const
+  {
+    if (cellStart.size() == 0) return;  // no particles: the list was never filled
+    int cx[3], cy[3], cz[3];
+    const int nx = grid.neighbourCells(0, c[0], cx);
+    const int ny = grid.neighbourCells(1, c[1], cy);
+    const int nz = grid.neighbourCells(2, c[2], cz);
+    for (int a = 0; a < nz; ++a) {
+      for (int b = 0; b < ny; ++b) {
+        int e = 0;
+        while (e < nx) {
+          // One contiguous range for a run of x-adjacent cells.
+          int last = e;
+          while (last + 1 < nx && cx[last + 1] == cx[last] + 1) ++last;
+          const Index begin = cellStart[static_cast<Index>(grid.linear(cx[e], cy[b], cz[a]))];
+          const Index end = cellStart[static_cast<Index>(grid.linear(cx[last], cy[b], cz[a])) + 1];
+          for (Index j = begin; j < end; ++j) {
+            if (j == self) continue;
+            const Vec3<Real> rij = grid.box.minimumImage(x - positions[j]);
+            const Real r2 = norm2(rij);
+            if (r2 < radius2) f(j, rij, r2);
+          }
+          e = last + 1;
+        }
+      }
+    }
+  }
+};
+
+}  // namespace gcsph::sph

@@ -1,0 +1,45 @@
+#pragma once
+// Corrected gradient of a vector field, (12):
+//   (grad^c u_i)_ab = d u_b / d x_a = sum_c B_ac sum_j V_j (grad W_ij)_c (u_j - u_i)_b.
+// Column b is the corrected gradient of the component u_b (CorrectedGradient.hpp).
+#include "parallel/Exec.hpp"
+#include "parallel/Span.hpp"
+#include "parallel/Vec3.hpp"
+#include "sph/KernelConcept.hpp"
+#include "sph/Mat3.hpp"
+#include "sph/OperatorFields.hpp"
+#include "sph/PairPass.hpp"
+
+namespace gcsph::sph {
+
+template <class Real, SphKernel K>
+struct CorrectedVectorGradientEvaluator {
+  using RealType = Real;
+  struct Accumulator {
+    Mat3<Real> sum;
+    Vec3<Real> ui;
+  };
+
+  K kernel;
+  parallel::Span<const Real> volumes;
+  parallel::Span<const SymTensor3<Real>> b;
+  parallel::Span<const Vec3<Real>> u;
+  parallel::Span<Mat3<Real>> grad;
+
+  GCSPH_HD Accumulator begin(Index i) const { return Accumulator{Mat3<Real>{}, u[i]}; }
+  GCSPH_HD void pair(Accumulator& acc, Index, Index j, const Vec3<Real>& rij, Real r) const
+  {
+    acc.sum.addOuter((volumes[j] * kernel.dwdr(r) / r) * rij, u[j] - acc.ui);
+  }
+  GCSPH_HD void finish(Index i, const Accumulator& acc) const { grad[i] = b[i] * acc.sum; }
+};
+
+template <class Real, SphKernel K, class NV>
+void correctedVectorGradient(const parallel::Exec& exec, const K& kernel, const NV& nv,
+                             const OperatorFields<Real>& fields, parallel::Span<const Vec3<Real>> u, ParticleRange range,
+                             parallel::Span<Mat3<Real>> grad)
+{
+  runPairPass(exec, nv, range, CorrectedVectorGradientEvaluator<Real, K>{kernel, fields.volumes, fields.b, u, grad});
+}
+
+}  // namespace gcsph::sph

@@ -1,0 +1,50 @@
+#pragma once
+// CsrNeighbourList<Real>: the neighbour list of every particle, stored once per step and
+// reused by all the passes of the step (DESIGN.md, Performance approach). Built in two
+// passes over a cell walk: count each particle's neighbours, exclusive scan to offsets,
+// fill. Indices are ascending per particle because the cell walk yields them so
+// (CellWalkView.hpp). Offsets are int32: a list of more than 2^31 - 1 pairs is refused
+// with an Error (the total is summed in 64 bits first). Arrays are kept and resized, so a
+// warm list allocates nothing unless the pair count grows past its previous maximum.
+#include "parallel/Algorithms.hpp"
+#include "parallel/DeviceArray.hpp"
+#include "parallel/Exec.hpp"
+#include "parallel/Span.hpp"
+#include "parallel/Vec3.hpp"
+#include "sph/CellWalkView.hpp"
+#include "sph/CsrNeighbourView.hpp"
+#include "sph/PeriodicBox.hpp"
+
+#include <cstdint>
+
+namespace gcsph::sph {
+
+template <class Real>
+class CsrNeighbourList {
+public:
+  explicit CsrNeighbourList(parallel::Backend space);
+
+  // The list of the particles (and positions) of `walk`. Throws core::Error when the
+  // pairs would overflow int32 offsets.
+  void build(const parallel::Exec& exec, const CellWalkView<Real>& walk, parallel::Workspace& ws);
+
+  // total as an int32 pair count, or a core::Error when it exceeds 2^31 - 1.
+  static Index checkedPairCount(std::int64_t total, Index particles);
+
+  Index size() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
+  Index pairCount() const { return pairs_; }  // ordered pairs (i, j): each pair counts twice
+  parallel::Span<const Index> offsets() const { return offsets_.view(); }
+  parallel::Span<const Index> indices() const { return indices_.view(); }
+
+  // A view reading `sortedPositions` (the positions the list was built from). Throws
+  // std::invalid_argument on a size mismatch.
+  CsrNeighbourView<Real> view(parallel::Span<const Vec3<Real>> sortedPositions) const;
+
+private:
+  PeriodicBox<Real> box_{};
+  parallel::DeviceArray<Index> offsets_;
+  parallel::DeviceArray<Index> indices_;
+  Index pairs_ = 0;
+};
+
+}  // namespace gcsph::sph

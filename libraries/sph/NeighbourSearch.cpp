@@ -1,0 +1,74 @@
+// Kernel source (KERNEL_SOURCES): compiled by nvcc when the CUDA back-end is built.
+#include "sph/NeighbourSearch.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace gcsph::sph {
+
+namespace {
+template <class Real>
+struct Displacement2 {
+  PeriodicBox<Real> box;
+  parallel::Span<const Vec3<Real>> now;
+  parallel::Span<const Vec3<Real>> then;
+  GCSPH_HD Real operator()(Index i) const { return norm2(box.minimumImage(now[i] - then[i])); }
+};
+}  // namespace
+
+template <class Real>
+NeighbourSearch<Real>::NeighbourSearch(const parallel::Exec& exec, const PeriodicBox<Real>& box, Real supportRadius,
+                                       Real skinFraction)
+  : exec_(exec),
+    ws_(exec.backend),
+    cells_(exec.backend, CellGrid<Real>::make(box, supportRadius, skinFraction)),
+    csr_(exec.backend),
+    atSort_(exec.backend)
+{
+}
+
+template <class Real>
+parallel::Span<const Index> NeighbourSearch<Real>::sort(parallel::Span<const Vec3<Real>> positions)
+{
+  sorted_ = false;
+  cells_.build(exec_, positions, ws_);
+  atSort_.resize(positions.size());
+  parallel::gather(exec_, positions, cells_.permutation(), atSort_.view());
+  sorted_ = true;
+  return cells_.permutation();
+}
+
+template <class Real>
+bool NeighbourSearch<Real>::needsResort(parallel::Span<const Vec3<Real>> sortedPositions)
+{
+  if (!sorted_ || sortedPositions.size() != atSort_.size()) return true;
+  if (sortedPositions.size() == 0) return false;
+  const Real maxMove2 = parallel::reduceMax<Real>(
+      exec_, sortedPositions.size(), Displacement2<Real>{grid().box, sortedPositions, atSort_.cview()}, ws_);
+  const Real half = Real(0.5) * grid().skin();
+  return !(maxMove2 <= half * half);  // NaN moves ask for a sort (which reports them)
+}
+
+template <class Real>
+CellWalkView<Real> NeighbourSearch<Real>::cellWalk(parallel::Span<const Vec3<Real>> sortedPositions) const
+{
+  return cells_.view(sortedPositions);
+}
+
+template <class Real>
+const CsrNeighbourList<Real>& NeighbourSearch<Real>::buildCsr(parallel::Span<const Vec3<Real>> sortedPositions)
+{
+  csr_.build(exec_, cells_.view(sortedPositions), ws_);
+  return csr_;
+}
+
+template <class Real>
+CsrNeighbourView<Real> NeighbourSearch<Real>::csr(parallel::Span<const Vec3<Real>> sortedPositions) const
+{
+  return csr_.view(sortedPositions);
+}
+
+template class NeighbourSearch<float>;
+template class NeighbourSearch<double>;
+
+}  // namespace gcsph::sph

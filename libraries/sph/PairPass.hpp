@@ -1,0 +1,47 @@
+#pragma once
+// runPairPass: the one generic neighbour loop that every operator of this folder uses
+// (STYLE.md, "Physics as small evaluators": the evaluator holds only the physics, the
+// loop is written once). For each particle i of the range it calls
+//   Acc acc = eval.begin(i);
+//   eval.pair(acc, i, j, rij, r)   for every neighbour j with 0 < r < R (rij = x_i - x_j),
+//   eval.finish(i, acc);
+// on the execution space of exec. A neighbour at r = 0 (coincident particles) is skipped:
+// e_ij and every operator of NUMERICS.md are undefined there.
+// The neighbour view NV follows the contract of the neighbour search (forEachNeighbour).
+#include "parallel/Exec.hpp"
+#include "parallel/Macros.hpp"
+#include "parallel/ParallelFor.hpp"
+#include "parallel/Vec3.hpp"
+#include "sph/ParticleRange.hpp"
+
+#include <cmath>
+
+namespace gcsph::sph {
+
+namespace detail {
+template <class Eval, class NV>
+struct PairPassFunctor {
+  Eval eval;
+  NV nv;
+  Index begin;
+
+  GCSPH_HD void operator()(Index k) const
+  {
+    using Real = typename Eval::RealType;
+    const Index i = begin + k;
+    typename Eval::Accumulator acc = eval.begin(i);
+    nv.forEachNeighbour(i, [&](Index j, const Vec3<Real>& rij, Real r2) {
+      if (r2 > Real(0)) eval.pair(acc, i, j, rij, std::sqrt(r2));
+    });
+    eval.finish(i, acc);
+  }
+};
+}  // namespace detail
+
+template <class Eval, class NV>
+void runPairPass(const parallel::Exec& exec, const NV& nv, ParticleRange range, const Eval& eval)
+{
+  parallel::parallelFor(exec, range.size(), detail::PairPassFunctor<Eval, NV>{eval, nv, range.begin});
+}
+
+}  // namespace gcsph::sph

@@ -1,0 +1,27 @@
+#pragma once
+// sortByCell: the first half of the cell-linked list build (DESIGN.md, Performance
+// approach; Cabana_LinkedCellList, DualSPHysics JCellDivGpu): each particle's cell key,
+// then a STABLE sort of (key, index) pairs. Stability makes the permutation a function of
+// the positions alone (equal keys keep their current order), so two runs, and the CPU and
+// CUDA back-ends, give the same order: restarts and back-end comparisons are reproducible.
+// Particles already sorted stay where they are within their cell.
+#include "parallel/Algorithms.hpp"
+#include "parallel/Exec.hpp"
+#include "parallel/Span.hpp"
+#include "parallel/Vec3.hpp"
+#include "sph/CellGrid.hpp"
+
+#include <cstdint>
+
+namespace gcsph::sph {
+
+// On return keys holds the cell keys in ascending (sorted) order and permutation[k] the
+// index, in `positions`, of the particle that goes to sorted slot k: the caller reorders
+// every particle array by new[k] = old[permutation[k]] (parallel::gather). Throws a
+// DomainCheckError, before sorting, if a particle does not bin (DomainCheck.hpp).
+// keys and permutation must have positions.size() entries.
+template <class Real>
+void sortByCell(const parallel::Exec& exec, const CellGrid<Real>& grid, parallel::Span<const Vec3<Real>> positions,
+                parallel::Span<std::uint32_t> keys, parallel::Span<Index> permutation, parallel::Workspace& ws);
+
+}  // namespace gcsph::sph

@@ -1,0 +1,9 @@
+# Case directory, time names, atomic time folders and field I/O of libraries/core (caseio part):
+# exact-message tables, the 10^6-entry round trips and the SIGKILL-mid-write test.
+gcsph_add_test(gcsphCoreCaseIOTest
+  SOURCES
+    ${CMAKE_CURRENT_LIST_DIR}/TimeNameTest.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/CaseDirectoryTest.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/TimeFolderWriterTest.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/FieldIOTest.cpp
+  DEPENDS gcsph::core)

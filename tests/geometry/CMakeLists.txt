@@ -1,0 +1,3 @@
+gcsph_add_test(geometryTests
+  SOURCES BoxLatticeTest.cpp
+  DEPENDS gcsph::geometry)

@@ -1,0 +1,242 @@
+#include "particles/CloudIO.hpp"
+
+#include "ParticleFill.hpp"
+#include "common/Backends.hpp"
+#include "core/Error.hpp"
+#include "core/FieldIO.hpp"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <tuple>
+#include <vector>
+
+namespace gcsph::particles {
+namespace {
+
+namespace fs = std::filesystem;
+using core::WriteFormat;
+using parallel::Backend;
+
+// A fresh folder per test, removed afterwards.
+class ScratchCase {
+public:
+  ScratchCase()
+  {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string name = std::string(info->test_suite_name()) + "." + info->name();
+    std::replace(name.begin(), name.end(), '/', '_');
+    root_ = fs::temp_directory_path() / ("gcsph-cloudio-" + std::to_string(::getpid()) + "-" + name);
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+  }
+  ~ScratchCase() { fs::remove_all(root_); }
+  const fs::path& root() const { return root_; }
+
+private:
+  fs::path root_;
+};
+
+template <class Real>
+void roundTrip(const fs::path& timeDir, CloudLayout layout, WriteFormat format, Backend space, Index n)
+{
+  const std::string cloud = layout == CloudLayout::fluid ? "fluid" : "boundary";
+  const ParticleStore<Real> written(test::filledHostStore<Real>(n), space);
+  writeCloud(timeDir, cloud, written, layout, format);
+
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(cloudPath(timeDir, cloud))) files.push_back(e.path().filename());
+  std::sort(files.begin(), files.end());
+  auto expectedFiles = cloudFieldNames(layout);
+  std::sort(expectedFiles.begin(), expectedFiles.end());
+  EXPECT_EQ(files, expectedFiles);
+
+  const auto read = readCloud<Real>(timeDir, cloud, layout, space);
+  EXPECT_EQ(read.space(), space);
+  ASSERT_EQ(read.size(), n);
+  const ParticleStore<Real> host(read, Backend::cpu);
+  if (layout == CloudLayout::boundary) {
+    for (Index i = 0; i < n; ++i) test::expectParticle(host, i, i);
+  } else {
+    // A fluid cloud has no boundary fields: they read as "none".
+    const auto v = host.cview();
+    const auto w = test::filledHostStore<Real>(n);
+    for (Index i = 0; i < n; ++i) {
+      EXPECT_EQ(v.position[i], w.cview().position[i]);
+      EXPECT_EQ(v.velocity[i], w.cview().velocity[i]);
+      EXPECT_EQ(v.rho[i], w.cview().rho[i]);
+      EXPECT_EQ(v.p[i], w.cview().p[i]);
+      EXPECT_EQ(v.mass[i], w.cview().mass[i]);
+      EXPECT_EQ(v.kind[i], w.cview().kind[i]);
+      EXPECT_EQ(v.normal[i], (Vec3<Real>{}));
+      EXPECT_EQ(v.area[i], Real(0));
+      EXPECT_EQ(v.bodyId[i], -1);
+    }
+  }
+}
+
+using RoundTripParam = std::tuple<Backend, WriteFormat, CloudLayout>;
+
+class CloudRoundTrip : public ::testing::TestWithParam<RoundTripParam> {};
+
+TEST_P(CloudRoundTrip, FloatAndDouble)
+{
+  const auto [space, format, layout] = GetParam();
+  GCSPH_SKIP_IF_UNAVAILABLE(space);
+  ScratchCase scratch;
+  roundTrip<double>(scratch.root() / "0.5", layout, format, space, 257);
+  roundTrip<float>(scratch.root() / "1", layout, format, space, 257);
+  roundTrip<double>(scratch.root() / "2", layout, format, space, 0);  // an empty cloud
+}
+
+std::string roundTripName(const ::testing::TestParamInfo<RoundTripParam>& info)
+{
+  const auto [space, format, layout] = info.param;
+  return std::string(parallel::backendName(space)) + "_" + std::string(core::writeFormatName(format)) + "_" +
+         (layout == CloudLayout::fluid ? "fluid" : "boundary");
+}
+
+INSTANTIATE_TEST_SUITE_P(All, CloudRoundTrip,
+                         ::testing::Combine(::testing::ValuesIn(test::allBackends()),
+                                            ::testing::Values(WriteFormat::ascii, WriteFormat::binary),
+                                            ::testing::Values(CloudLayout::fluid, CloudLayout::boundary)),
+                         roundTripName);
+
+TEST(CloudIO, HeadersNameFieldAndLocation)
+{
+  ScratchCase scratch;
+  writeCloud(scratch.root() / "0.25", "fluid", test::filledHostStore<double>(3), CloudLayout::fluid,
+             WriteFormat::binary);
+  const auto h = core::readFieldHeader(cloudPath(scratch.root() / "0.25", "fluid") / "U");
+  EXPECT_EQ(h.className, "vectorField");
+  EXPECT_EQ(h.object, "U");
+  EXPECT_EQ(h.location, "0.25/lagrangian/fluid");
+  EXPECT_EQ(h.format, WriteFormat::binary);
+  EXPECT_EQ(core::readFieldHeader(cloudPath(scratch.root() / "0.25", "fluid") / "kind").className, "labelField");
+  EXPECT_EQ(core::readFieldHeader(cloudPath(scratch.root() / "0.25", "fluid") / "p").className, "scalarField");
+
+  // A temporary folder written for time 3: the header names the time, not the folder.
+  writeCloud(scratch.root() / ".3.tmp-1", "boundary", test::filledHostStore<double>(3), CloudLayout::boundary,
+             WriteFormat::ascii, "3");
+  EXPECT_EQ(core::readFieldHeader(cloudPath(scratch.root() / ".3.tmp-1", "boundary") / "dS").location,
+            "3/lagrangian/boundary");
+}
+
+TEST(CloudIO, DoubleFilesReadIntoFloatStoresConvert)
+{
+  ScratchCase scratch;
+  ParticleStore<double> s = test::filledHostStore<double>(2);
+  s.view().p[1] = 0.1;  // not a float: read back rounded to the nearest float
+  s.view().position[0] = Vec3<double>{1.0 / 3.0, -2e-7, 123456.789};
+  writeCloud(scratch.root() / "0", "fluid", s, CloudLayout::fluid, WriteFormat::ascii);
+  const auto f = readCloud<float>(scratch.root() / "0", "fluid", CloudLayout::fluid);
+  EXPECT_EQ(f.cview().p[1], 0.1f);
+  EXPECT_EQ(f.cview().position[0], (Vec3<float>{1.0f / 3.0f, -2e-7f, 123456.789f}));
+  EXPECT_EQ(f.cview().rho[0], 1000.0f);
+}
+
+TEST(CloudIO, ValuesBeyondFloatAreAnErrorForFloatStores)
+{
+  ScratchCase scratch;
+  ParticleStore<double> s = test::filledHostStore<double>(4);
+  s.view().p[2] = 1e300;
+  writeCloud(scratch.root() / "0", "fluid", s, CloudLayout::fluid, WriteFormat::binary);
+  EXPECT_NO_THROW(readCloud<double>(scratch.root() / "0", "fluid", CloudLayout::fluid));
+  try {
+    readCloud<float>(scratch.root() / "0", "fluid", CloudLayout::fluid);
+    FAIL() << "expected a FatalIOError";
+  } catch (const core::FatalIOError& e) {
+    EXPECT_EQ(e.where().file, (cloudPath(scratch.root() / "0", "fluid") / "p").string());
+    EXPECT_NE(std::string(e.what()).find("entry 2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("overflows single precision"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CloudIO, MissingFieldFileIsNamed)
+{
+  ScratchCase scratch;
+  const fs::path t = scratch.root() / "0";
+  writeCloud(t, "boundary", test::filledHostStore<double>(5), CloudLayout::boundary, WriteFormat::ascii);
+  fs::remove(cloudPath(t, "boundary") / "dS");
+  try {
+    readCloud<double>(t, "boundary", CloudLayout::boundary);
+    FAIL() << "expected an Error";
+  } catch (const core::Error& e) {
+    EXPECT_EQ(std::string(e.what()), "missing field file " + (cloudPath(t, "boundary") / "dS").string() +
+                                         " of the boundary cloud 'boundary' (a boundary cloud has the fields "
+                                         "positions, U, p, rho, mass, kind, n, dS, bodyId)");
+  }
+  // Without the boundary fields, the same files still read as a fluid layout.
+  EXPECT_EQ(readCloud<double>(t, "boundary", CloudLayout::fluid).size(), 5);
+
+  // A fluid cloud read as a boundary cloud lacks n.
+  writeCloud(t, "fluid", test::filledHostStore<double>(5), CloudLayout::fluid, WriteFormat::ascii);
+  try {
+    readCloud<double>(t, "fluid", CloudLayout::boundary);
+    FAIL() << "expected an Error";
+  } catch (const core::Error& e) {
+    EXPECT_NE(std::string(e.what()).find((cloudPath(t, "fluid") / "n").string()), std::string::npos) << e.what();
+  }
+  // No cloud at all.
+  EXPECT_THROW(readCloud<float>(scratch.root() / "7", "fluid", CloudLayout::fluid), core::Error);
+}
+
+TEST(CloudIO, LengthMismatchNamesTheFile)
+{
+  ScratchCase scratch;
+  const fs::path t = scratch.root() / "0";
+  writeCloud(t, "boundary", test::filledHostStore<double>(5), CloudLayout::boundary, WriteFormat::binary);
+  const fs::path u = cloudPath(t, "boundary") / "U";
+  core::writeVectorField(u, std::vector<core::Vector>(4, core::Vector{0, 0, 0}), WriteFormat::binary);
+  try {
+    readCloud<double>(t, "boundary", CloudLayout::boundary);
+    FAIL() << "expected a FatalIOError";
+  } catch (const core::FatalIOError& e) {
+    EXPECT_EQ(e.where().file, u.string());
+    EXPECT_EQ(e.message(), "4 entries, but " + (cloudPath(t, "boundary") / "positions").string() +
+                               " has 5 particles: every field of a cloud needs one entry per particle");
+  }
+  // A longer label field is caught the same way.
+  core::writeVectorField(u, std::vector<core::Vector>(5, core::Vector{0, 0, 0}), WriteFormat::ascii);
+  const fs::path body = cloudPath(t, "boundary") / "bodyId";
+  core::writeLabelField(body, std::vector<std::int32_t>(6, 0), WriteFormat::ascii);
+  try {
+    readCloud<float>(t, "boundary", CloudLayout::boundary);
+    FAIL() << "expected a FatalIOError";
+  } catch (const core::FatalIOError& e) {
+    EXPECT_EQ(e.where().file, body.string());
+  }
+}
+
+TEST(CloudIO, InvalidKindAndBodyId)
+{
+  ScratchCase scratch;
+  const fs::path t = scratch.root() / "0";
+  writeCloud(t, "boundary", test::filledHostStore<double>(3), CloudLayout::boundary, WriteFormat::ascii);
+  const fs::path kind = cloudPath(t, "boundary") / "kind";
+  core::writeLabelField(kind, std::vector<std::int32_t>{0, 4, 1}, WriteFormat::ascii);
+  try {
+    readCloud<double>(t, "boundary", CloudLayout::boundary);
+    FAIL() << "expected a FatalIOError";
+  } catch (const core::FatalIOError& e) {
+    EXPECT_EQ(e.where().file, kind.string());
+    EXPECT_EQ(e.message(), "entry 1 = 4 is not a particle kind (0 fluid, 1 wall, 2 symmetry, 3 solidSurface)");
+  }
+  core::writeLabelField(kind, std::vector<std::int32_t>{0, 1, 3}, WriteFormat::ascii);
+  const fs::path body = cloudPath(t, "boundary") / "bodyId";
+  core::writeLabelField(body, std::vector<std::int32_t>{-1, -2, 0}, WriteFormat::binary);
+  try {
+    readCloud<double>(t, "boundary", CloudLayout::boundary);
+    FAIL() << "expected a FatalIOError";
+  } catch (const core::FatalIOError& e) {
+    EXPECT_EQ(e.where().file, body.string());
+    EXPECT_EQ(e.message(), "entry 1 = -2 is not a body index (-1 for none, else 0, 1, ...)");
+  }
+}
+
+}  // namespace
+}  // namespace gcsph::particles

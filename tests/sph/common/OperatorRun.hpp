@@ -1,0 +1,56 @@
+#pragma once
+// Test harness: runs the correction pass and every operator of libraries/sph on one
+// particle set, on one back-end, in one precision, with the brute-force neighbour view,
+// and returns the results on the host. Instantiated for float and double in
+// OperatorRun.cpp (a KERNEL_SOURCE of the test, so the CUDA back-end runs the same code).
+#include "sph/common/ParticleSets.hpp"
+#include "parallel/Backend.hpp"
+#include "parallel/Vec3.hpp"
+#include "sph/CorrectionTensors.hpp"
+#include "sph/Mat3.hpp"
+#include "sph/SymTensor3.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace gcsph::test {
+
+// Field values at every particle of the set (double; converted to the tested precision).
+struct FieldInput {
+  std::vector<double> f;
+  std::vector<Vec3d> u;
+};
+
+enum class TestKernel { quintic, wendlandC2 };
+
+template <class Real>
+struct OperatorResults {
+  sph::CorrectionFallbacks fallbacks;
+  // Per probe (indices [0, probeCount) of the set):
+  std::vector<sph::SymTensor3<Real>> b, bhat;
+  std::vector<std::int32_t> flags;
+  std::vector<Vec3<Real>> grad, rawGrad;
+  std::vector<Real> lap, morris;
+  std::vector<sph::Mat3<Real>> vectorGrad;
+  std::vector<Real> div;
+  std::vector<Vec3<Real>> vectorLap;
+};
+
+// Everything on the probes; h the smoothing length (support 3h quintic, 2h Wendland).
+template <class Real>
+OperatorResults<Real> runOperators(const ParticleSet& set, parallel::Backend backend, const FieldInput& field, double h,
+                                   TestKernel kernel = TestKernel::quintic);
+
+template <class Real>
+struct InterpolationResults {
+  std::vector<Real> values;
+  Index unsupported = 0;
+};
+
+// Corrections and gradients on ALL particles of the set, then the corrected interpolation
+// of field.f to the points.
+template <class Real>
+InterpolationResults<Real> runInterpolation(const ParticleSet& set, parallel::Backend backend, const FieldInput& field,
+                                            const std::vector<Vec3d>& points, double h);
+
+}  // namespace gcsph::test

@@ -1,0 +1,2 @@
+add_subdirectory(gcsphFillFluid)
+add_subdirectory(gcsphCheckParticles)
