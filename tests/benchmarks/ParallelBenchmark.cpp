@@ -7,6 +7,7 @@
 // Back-end: --backend=cpu|cuda|auto on the command line, or GCSPH_BENCH_BACKEND
 // (default cpu). Run by hand: build/<preset>/tests/benchmarks/gcsphParallelBenchmark.
 // A kernel source: reduceSum is a template whose CUDA path needs nvcc.
+#include "BenchmarkSupport.hpp"
 #include "parallel/Algorithms.hpp"
 #include "parallel/Backend.hpp"
 #include "parallel/DeviceArray.hpp"
@@ -137,35 +138,10 @@ void sortSizes(benchmark::internal::Benchmark* bm)
 
 int main(int argc, char** argv)
 {
-  std::string backend = "cpu";
-  if (const char* env = std::getenv("GCSPH_BENCH_BACKEND"))
-    backend = env;
-  // Take --backend=... out of argv before Google Benchmark sees it.
-  int kept = 1;
-  for (int a = 1; a < argc; ++a) {
-    if (std::strncmp(argv[a], "--backend=", 10) == 0)
-      backend = argv[a] + 10;
-    else
-      argv[kept++] = argv[a];
-  }
-  argc = kept;
-  Backend b = Backend::cpu;
-  try {
-    b = parallel::parseBackend(backend);
-  } catch (const std::exception& e) {
-    std::cerr << "gcsphParallelBenchmark: " << e.what() << '\n';
-    return 1;
-  }
-  benchmark::RegisterBenchmark("reduceSum<double>", reduceSumDouble, b)->Apply(sizes);
-  benchmark::RegisterBenchmark("exclusiveScan<Index>", exclusiveScanIndex, b)->Apply(sizes);
-  benchmark::RegisterBenchmark("stableSortByKey", stableSortByKey, b)->Apply(sortSizes);
-  benchmark::RegisterBenchmark("gather<Vec3d>", gatherVec3d, b)->Apply(sizes);
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv))
-    return 1;
-  benchmark::AddCustomContext("backend", std::string(parallel::backendName(b)));
-  benchmark::AddCustomContext("device", parallel::describeDevice(b));
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return gcsph::bench::benchmarkMain(argc, argv, "gcsphParallelBenchmark", [](Backend b) {
+    benchmark::RegisterBenchmark("reduceSum<double>", reduceSumDouble, b)->Apply(sizes);
+    benchmark::RegisterBenchmark("exclusiveScan<Index>", exclusiveScanIndex, b)->Apply(sizes);
+    benchmark::RegisterBenchmark("stableSortByKey", stableSortByKey, b)->Apply(sortSizes);
+    benchmark::RegisterBenchmark("gather<Vec3d>", gatherVec3d, b)->Apply(sizes);
+  });
 }

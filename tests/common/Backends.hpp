@@ -7,8 +7,17 @@
 
 #include <gtest/gtest.h>
 
+#include <ostream>
 #include <string>
 #include <vector>
+
+namespace gcsph::parallel {
+// How GoogleTest prints a back-end parameter (and so how ctest names the case).
+inline void PrintTo(Backend b, std::ostream* os)
+{
+  *os << backendName(b);
+}
+}  // namespace gcsph::parallel
 
 namespace gcsph::test {
 
