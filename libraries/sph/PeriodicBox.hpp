@@ -21,14 +21,17 @@ struct PeriodicBox {
   GCSPH_HD constexpr bool anyPeriodic() const { return periodic[0] || periodic[1] || periodic[2]; }
 
   // The minimum image of a separation d = x_i - x_j: on each periodic axis the component
-  // is shifted by a multiple of the length into [-L/2, L/2). floor(t + 1/2) rather than
-  // round() so that the tie at exactly L/2 resolves the same way on every back-end.
+  // is shifted by a multiple of the length into [-L/2, L/2). Components already there are
+  // left alone without a division: in a neighbour walk that is almost every pair, and the
+  // division would otherwise dominate the walk. floor(t + 1/2) rather than round() so
+  // that the rare shifted component resolves the same way on every back-end.
   GCSPH_HD Vec3<Real> minimumImage(Vec3<Real> d) const
   {
     for (int k = 0; k < 3; ++k) {
       if (periodic[k]) {
         const Real l = length[k];
-        d[k] -= l * std::floor(d[k] / l + Real(0.5));
+        const Real half = Real(0.5) * l;
+        if (d[k] < -half || d[k] >= half) d[k] -= l * std::floor(d[k] / l + Real(0.5));
       }
     }
     return d;

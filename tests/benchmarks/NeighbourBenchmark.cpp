@@ -3,10 +3,11 @@
 // and 10^6 particles on a jittered lattice of spacing delta0, support 2.4 and 3 delta0,
 // float and double. Counters: particles/s and pairs/s (ordered pairs, i.e. each pair twice).
 //
-// Back-end: --backend=cpu|cuda|auto on the command line, or GCSPH_BENCH_BACKEND
-// (default cpu). Run by hand: build/<preset>/tests/benchmarks/gcsphNeighbourBenchmark.
+// Back-end: --backend=cpu|cuda|auto on the command line, or GCSPH_BENCH_BACKEND (default
+// cpu; BenchmarkSupport.hpp). Run by hand: build/<preset>/tests/benchmarks/gcsphNeighbourBenchmark.
 // The particles are sorted once before timing: a time loop re-sorts particles that are
 // already nearly in cell order, which is the case measured here.
+#include "BenchmarkSupport.hpp"
 #include "parallel/Algorithms.hpp"
 #include "parallel/Backend.hpp"
 #include "parallel/DeviceArray.hpp"
@@ -15,42 +16,12 @@
 
 #include <benchmark/benchmark.h>
 
-#include <cmath>
-#include <cstdlib>
-#include <cstring>
-#include <iostream>
-#include <random>
 #include <string>
 #include <vector>
 
 namespace {
 
 using namespace gcsph;
-
-// n^3 particles (n = round(cbrt(N))) on a lattice of spacing delta0 = 1/n in the unit
-// box, each moved by a uniform jitter of +-0.2 delta0 per axis. x is periodic (a channel),
-// y and z are open, so both kinds of axis are walked.
-template <class Real>
-std::vector<Vec3<Real>> jitteredLattice(long target, double& delta0, sph::PeriodicBox<Real>& box)
-{
-  const int n = static_cast<int>(std::lround(std::cbrt(static_cast<double>(target))));
-  delta0 = 1.0 / n;
-  box.lower = Vec3<Real>{0, 0, 0};
-  box.length = Vec3<Real>{1, 1, 1};
-  box.periodic[0] = true;
-  std::mt19937 rng(12345);
-  std::uniform_real_distribution<double> jitter(-0.2 * delta0, 0.2 * delta0);
-  std::vector<Vec3<Real>> x;
-  x.reserve(static_cast<std::size_t>(n) * n * n);
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) {
-        const Vec3d p{(i + 0.5) * delta0 + jitter(rng), (j + 0.5) * delta0 + jitter(rng),
-                      (k + 0.5) * delta0 + jitter(rng)};
-        x.push_back(box.wrap(p.cast<Real>()));
-      }
-  return x;
-}
 
 // state.range(0): particles; state.range(1): support radius in tenths of delta0;
 // state.range(2): 1 to also build the CSR list.
@@ -60,7 +31,7 @@ void neighbourBuild(benchmark::State& state, parallel::Backend backend)
   const parallel::Exec exec{backend};
   double delta0 = 0;
   sph::PeriodicBox<Real> box;
-  const auto host = jitteredLattice<Real>(state.range(0), delta0, box);
+  const auto host = bench::jitteredLattice<Real>(state.range(0), delta0, box);
   const Real radius = static_cast<Real>(delta0 * static_cast<double>(state.range(1)) / 10.0);
   const bool withCsr = state.range(2) != 0;
   sph::NeighbourSearch<Real> search(exec, box, radius);
@@ -100,31 +71,8 @@ void arguments(benchmark::internal::Benchmark* b)
 
 int main(int argc, char** argv)
 {
-  std::string backend = "cpu";
-  if (const char* env = std::getenv("GCSPH_BENCH_BACKEND")) backend = env;
-  // Take --backend=... out of argv before Google Benchmark sees it.
-  int kept = 1;
-  for (int a = 1; a < argc; ++a) {
-    if (std::strncmp(argv[a], "--backend=", 10) == 0)
-      backend = argv[a] + 10;
-    else
-      argv[kept++] = argv[a];
-  }
-  argc = kept;
-  parallel::Backend b = parallel::Backend::cpu;
-  try {
-    b = parallel::parseBackend(backend);
-  } catch (const std::exception& e) {
-    std::cerr << "gcsphNeighbourBenchmark: " << e.what() << '\n';
-    return 1;
-  }
-  benchmark::RegisterBenchmark("neighbourBuild<float>", neighbourBuild<float>, b)->Apply(arguments);
-  benchmark::RegisterBenchmark("neighbourBuild<double>", neighbourBuild<double>, b)->Apply(arguments);
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::AddCustomContext("backend", std::string(parallel::backendName(b)));
-  benchmark::AddCustomContext("device", parallel::describeDevice(b));
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return gcsph::bench::benchmarkMain(argc, argv, "gcsphNeighbourBenchmark", [](gcsph::parallel::Backend b) {
+    benchmark::RegisterBenchmark("neighbourBuild<float>", neighbourBuild<float>, b)->Apply(arguments);
+    benchmark::RegisterBenchmark("neighbourBuild<double>", neighbourBuild<double>, b)->Apply(arguments);
+  });
 }

@@ -1,18 +1,18 @@
 #!/usr/bin/env bash
 # Builds the binaries for the GPU machine (preset cuda-device: CUDA back-end, no VTK or
-# assimp, Boost/libstdc++ static) and gathers the test and benchmark executables, stripped,
-# in .device-carry/ (git-ignored), which the device call carries.
+# assimp, Boost/libstdc++ static) and gathers the test, benchmark and application
+# executables, stripped, in .device-carry/ (git-ignored), which the device call carries,
+# with the OpenMP runtime beside them (the GPU machine's may be missing).
 # Usage: tests/gpu/prepareDeviceCarry.sh
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 cmake --preset cuda-device > /dev/null
 cmake --build --preset cuda-device -j "${GCSPH_JOBS:-2}"
-rm -rf .device-carry && mkdir -p .device-carry/bin
+rm -rf .device-carry && mkdir -p .device-carry/bin .device-carry/lib
 build=build/cuda-device
-# Every GoogleTest executable (they end in Tests) and every benchmark (Benchmark suffix).
-find "$build/tests" -type f -executable \( -name '*Tests' -o -name '*Benchmark' -o -name 'deviceBandwidth' \) \
+find "$build/tests" -type f -executable \( -name '*Test' -o -name '*Tests' -o -name '*Benchmark' -o -name 'deviceBandwidth' \) \
     -exec cp {} .device-carry/bin/ \;
-[ -d "$build/bin" ] && cp "$build/bin"/* .device-carry/bin/ 2>/dev/null || true
-strip .device-carry/bin/* 2>/dev/null || true
-cp tests/gpu/runOnDevice.sh .device-carry/
+cp "$build"/bin/* .device-carry/bin/
+strip .device-carry/bin/*
+cp "$(g++ -print-file-name=libgomp.so.1)" .device-carry/lib/
 du -sh .device-carry
