@@ -2,7 +2,6 @@
 // The settings report: every get/getOrDefault of a Dictionary records what it returned,
 // so an executable can log "every setting used, defaults included" (STYLE.md, Habits).
 #include <string>
-#include <vector>
 
 namespace gcsph::core {
 
@@ -14,7 +13,6 @@ struct SettingUsed {
   bool operator==(const SettingUsed&) const = default;
 };
 
-// An aligned table, one setting a line: "    key   value   (default)".
-std::string formatSettingsUsed(const std::vector<SettingUsed>& settings, const std::string& title = {});
+// The table a log prints of them is core::formatSettings (Log.hpp).
 
 }  // namespace gcsph::core

@@ -15,4 +15,6 @@ find "$build/tests" -type f -executable \( -name '*Test' -o -name '*Tests' -o -n
 cp "$build"/bin/* .device-carry/bin/
 strip .device-carry/bin/*
 cp "$(g++ -print-file-name=libgomp.so.1)" .device-carry/lib/
+# Google Benchmark is a shared library in Debian; the GPU machine has none.
+cp -L /lib/x86_64-linux-gnu/libbenchmark.so.1debian .device-carry/lib/
 du -sh .device-carry

@@ -29,40 +29,24 @@ namespace {
 
 using Store = particles::ParticleStore<double>;
 
-Store fluidStore(const geometry::FluidLattice& lattice, double rho0, double mass)
+// A cloud at rest pressure and reference density, every particle of mass rho0 delta0^3.
+// Fluid particles pass no normals or areas (they are zero).
+Store makeStore(const std::vector<Vec3d>& position, const std::vector<Vec3d>& velocity,
+                const std::vector<particles::ParticleKind>& kind, double rho0, double mass,
+                const std::vector<Vec3d>* normal = nullptr, const std::vector<double>* area = nullptr)
 {
-  const Index n = static_cast<Index>(lattice.position.size());
+  const Index n = static_cast<Index>(position.size());
   Store s(parallel::Backend::cpu, n);
   auto v = s.view();
   for (Index i = 0; i < n; ++i) {
-    v.position[i] = lattice.position[i];
-    v.velocity[i] = lattice.velocity[i];
+    v.position[i] = position[i];
+    v.velocity[i] = velocity[i];
     v.rho[i] = rho0;
     v.p[i] = 0.0;
     v.mass[i] = mass;
-    v.kind[i] = particles::ParticleKind::fluid;
-    v.normal[i] = Vec3d{};
-    v.area[i] = 0.0;
-    v.bodyId[i] = -1;
-  }
-  return s;
-}
-
-Store boundaryStore(const geometry::BoundaryLayer& layer, double rho0, double mass)
-{
-  const Index n = static_cast<Index>(layer.position.size());
-  Store s(parallel::Backend::cpu, n);
-  auto v = s.view();
-  for (Index i = 0; i < n; ++i) {
-    v.position[i] = layer.position[i];
-    v.velocity[i] = layer.velocity[i];
-    v.rho[i] = rho0;
-    v.p[i] = 0.0;
-    v.mass[i] = mass;
-    v.kind[i] = layer.kind[i] == geometry::BoundarySiteKind::wall ? particles::ParticleKind::wall
-                                                                  : particles::ParticleKind::symmetry;
-    v.normal[i] = layer.normal[i];
-    v.area[i] = layer.area[i];
+    v.kind[i] = kind[i];
+    v.normal[i] = normal ? (*normal)[i] : Vec3d{};
+    v.area[i] = area ? (*area)[i] : 0.0;
     v.bodyId[i] = -1;
   }
   return s;
@@ -123,8 +107,14 @@ int run(int argc, char* argv[])
       at("fluidRegions", [&] { return geometry::fillFluidRegions(domain, regions, delta0); });
 
   const double mass = rho0 * delta0 * delta0 * delta0;
-  const Store fluid = fluidStore(lattice, rho0, mass);
-  const Store boundary = boundaryStore(layer, rho0, mass);
+  const Store fluid = makeStore(lattice.position, lattice.velocity,
+                                std::vector(lattice.position.size(), particles::ParticleKind::fluid), rho0, mass);
+  std::vector<particles::ParticleKind> boundaryKinds;
+  for (const auto k : layer.kind)
+    boundaryKinds.push_back(k == geometry::BoundarySiteKind::wall ? particles::ParticleKind::wall
+                                                                  : particles::ParticleKind::symmetry);
+  const Store boundary =
+      makeStore(layer.position, layer.velocity, boundaryKinds, rho0, mass, &layer.normal, &layer.area);
 
   core::TimeFolderWriter writer(caseDir, "0");
   particles::writeCloud(writer.path(), "fluid", fluid, particles::CloudLayout::fluid, format, "0");
