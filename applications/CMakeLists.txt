@@ -1,1 +1,2 @@
-# Solvers (gcsphSolve comes with the fluid-solver issue)
+# Solvers: gcsphSolve (the fluid part of the coupled solver, issue 4).
+add_subdirectory(solvers)

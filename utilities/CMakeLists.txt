@@ -1,2 +1,3 @@
 add_subdirectory(miscellaneous)
 add_subdirectory(preProcessing)
+add_subdirectory(postProcessing)

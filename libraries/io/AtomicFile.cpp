@@ -15,7 +15,10 @@ namespace gcsph::io {
 
 std::filesystem::path temporaryPathFor(const std::filesystem::path& file)
 {
-  return file.parent_path() / ("." + file.filename().string() + ".tmp-" + std::to_string(::getpid()));
+  // Built by append: GCC 12 warns falsely (-Wrestrict) on the operator+ chain.
+  std::string name(".");
+  name.append(file.filename().string()).append(".tmp-").append(std::to_string(::getpid()));
+  return file.parent_path() / name;
 }
 
 void commitTemporary(const std::filesystem::path& temporary, const std::filesystem::path& file)

@@ -1,0 +1,133 @@
+#include "SolveControl.hpp"
+
+#include "core/Error.hpp"
+#include "geometry/BoxDomainReader.hpp"
+#include "sph/TimeStepControl.hpp"
+
+#include <cmath>
+
+namespace gcsph::solve {
+
+CaseDictionaries CaseDictionaries::read(const core::CaseDirectory& caseDir)
+{
+  return CaseDictionaries{core::Dictionary::read(caseDir.systemPath("controlDict")),
+                          core::Dictionary::read(caseDir.systemPath("sphSchemes")),
+                          core::Dictionary::read(caseDir.constantPath("transportProperties")),
+                          core::Dictionary::read(caseDir.constantPath("boundaryConditions")),
+                          core::Dictionary::read(caseDir.systemPath("particleDict"))};
+}
+
+namespace {
+
+Vec3d vec(const std::array<double, 3>& a)
+{
+  return Vec3d{a[0], a[1], a[2]};
+}
+
+void positive(const core::Dictionary& d, const char* key, double v, bool allowZero = false)
+{
+  if (!(allowZero ? v >= 0 : v > 0) || !std::isfinite(v))
+    throw core::FatalIOError(d.findEntry(key) ? d.findEntry(key)->where : d.where(),
+                             std::string(key) + " must be " + (allowZero ? "non-negative" : "positive") + ", got " +
+                                 std::to_string(v),
+                             key);
+}
+
+}  // namespace
+
+SolveControl readSolveControl(const CaseDictionaries& d)
+{
+  SolveControl c;
+  const core::Dictionary& cd = d.controlDict;
+  cd.checkKeys({"startFrom", "startTime", "endTime", "deltaT", "writeControl", "writeInterval", "writeFormat",
+                "timePrecision", "precision", "backend", "writeVTK", "maxDensityVariation"});
+  c.startFromLatest = cd.getEnumOrDefault("startFrom", {"startTime", "latestTime"}, "startTime") == "latestTime";
+  c.startTime = cd.getOrDefault<double>("startTime", 0.0);
+  c.endTime = cd.get<double>("endTime");
+  const core::DictionaryEntry* dtEntry = cd.findEntry("deltaT");
+  if (dtEntry && !dtEntry->isDict() && dtEntry->value.size() == 1 &&
+      dtEntry->value.front().kind == core::DictionaryItem::Kind::word) {
+    cd.getEnum("deltaT", {"auto"});
+    c.autoDeltaT = true;
+  } else if (dtEntry) {
+    c.autoDeltaT = false;
+    c.fluid.dt = cd.get<double>("deltaT");
+    positive(cd, "deltaT", c.fluid.dt);
+  } else {
+    cd.getOrDefault("deltaT", "auto");
+  }
+  c.writeControl = cd.getEnumOrDefault("writeControl", {"timeStep", "runTime"}, "timeStep") == "runTime"
+                       ? WriteControl::runTime
+                       : WriteControl::timeStep;
+  c.writeInterval = cd.get<double>("writeInterval");
+  positive(cd, "writeInterval", c.writeInterval);
+  if (c.writeControl == WriteControl::timeStep && c.writeInterval != std::floor(c.writeInterval))
+    throw core::FatalIOError(cd.findEntry("writeInterval")->where,
+                             "writeInterval must be a whole number of steps with writeControl timeStep", "writeInterval");
+  c.writeFormat = core::parseWriteFormat(cd.getEnumOrDefault("writeFormat", {"ascii", "binary"}, "ascii"));
+  c.timePrecision = cd.getOrDefault<int>("timePrecision", 6);
+  if (c.timePrecision < 1 || c.timePrecision > 17)
+    throw core::FatalIOError(cd.findEntry("timePrecision")->where, "timePrecision must lie in [1, 17]", "timePrecision");
+  c.doublePrecision = cd.getEnumOrDefault("precision", {"float", "double"}, "double") == "double";
+  c.backend = cd.getEnumOrDefault("backend", {"cpu", "cuda", "auto"}, "auto");
+  cd.getOrDefault<bool>("writeVTK", false);
+  c.fluid.densityLimit = cd.getOrDefault<double>("maxDensityVariation", 0.1);
+  positive(cd, "maxDensityVariation", c.fluid.densityLimit);
+
+  const core::Dictionary& s = d.sphSchemes;
+  s.checkKeys({"kernel", "support", "gradientCorrection", "laplacianCorrection", "massCorrection", "shifting",
+               "courantFactor", "expectedMaxSpeed", "minEigenRatioB", "minPivotRatioBhat"});
+  s.getEnumOrDefault("kernel", {"quintic"}, "quintic");
+  c.fluid.support = s.getOrDefault<double>("support", 3.0);
+  positive(s, "support", c.fluid.support);
+  for (const char* key : {"gradientCorrection", "laplacianCorrection"})
+    if (!s.getOrDefault<bool>(key, true))
+      throw core::FatalIOError(s.findEntry(key)->where,
+                               std::string(key) + " no: gcsphSolve runs the corrected scheme only (NUMERICS.md); "
+                                                  "set it to yes",
+                               key);
+  c.fluid.Gamma = s.found("massCorrection") ? s.subDict("massCorrection").getOrDefault<double>("Gamma", 1.0)
+                                            : s.getOrDefault<double>("massCorrection/Gamma", 1.0);
+  if (s.found("massCorrection")) s.subDict("massCorrection").checkKeys({"Gamma"});
+  c.fluid.beta = s.found("shifting") ? s.subDict("shifting").getOrDefault<double>("beta", 0.01)
+                                     : s.getOrDefault<double>("shifting/beta", 0.01);
+  if (s.found("shifting")) s.subDict("shifting").checkKeys({"beta"});
+  const double courant = s.getOrDefault<double>("courantFactor", 0.1);
+  c.fluid.correction.minEigenRatioB = s.getOrDefault<double>("minEigenRatioB", 1e-3);
+  c.fluid.correction.minPivotRatioBhat = s.getOrDefault<double>("minPivotRatioBhat", 1e-5);
+
+  const core::Dictionary& t = d.transportProperties;
+  t.checkKeys({"rho0", "nu", "cs", "gamma", "gFluid"});
+  c.fluid.rho0 = t.get<double>("rho0");
+  positive(t, "rho0", c.fluid.rho0);
+  c.fluid.nu = t.get<double>("nu");
+  positive(t, "nu", c.fluid.nu, true);
+  c.fluid.cs = t.get<double>("cs");
+  positive(t, "cs", c.fluid.cs);
+  c.fluid.gamma = t.getOrDefault<double>("gamma", 7.0);
+  positive(t, "gamma", c.fluid.gamma);
+  c.fluid.gFluid = vec(t.getOrDefault<std::array<double, 3>>("gFluid", {0.0, 0.0, 0.0}));
+
+  c.domain = geometry::readBoxDomain(d.particleDict, d.boundaryConditions);
+  c.fluid.delta0 = d.particleDict.get<double>("delta0");
+  positive(d.particleDict, "delta0", c.fluid.delta0);
+  c.fluid.lower = c.domain.min;
+  c.fluid.upper = c.domain.max;
+  for (int a = 0; a < 3; ++a) c.fluid.periodic[static_cast<std::size_t>(a)] = c.domain.periodic(a);
+
+  if (c.autoDeltaT) {
+    const double umax = s.get<double>("expectedMaxSpeed");
+    try {
+      c.fluid.dt = sph::timeStep({c.fluid.delta0, c.fluid.cs, c.fluid.nu, courant, umax});
+    } catch (const core::Error& e) {
+      throw core::FatalIOError(s.where(), e.what(), "courantFactor");
+    }
+  } else {
+    s.getOrDefault<double>("expectedMaxSpeed", 0.0);
+  }
+  if (!(c.endTime > c.startTime) && !c.startFromLatest)
+    throw core::FatalIOError(cd.findEntry("endTime")->where, "endTime must be after startTime", "endTime");
+  return c;
+}
+
+}  // namespace gcsph::solve

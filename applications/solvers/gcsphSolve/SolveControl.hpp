@@ -1,0 +1,61 @@
+#pragma once
+// SolveControl: every setting gcsphSolve uses, read from the case dictionaries with their
+// documented defaults (each recorded by the Dictionary for the settings table of the log).
+//
+// system/controlDict
+//   startFrom        startTime | latestTime          (default startTime)
+//   startTime        time to start from              (default 0)
+//   endTime          time to stop at                 (required)
+//   deltaT           auto | value [s]; auto: (24)     (default auto)
+//   writeControl     timeStep | runTime              (default timeStep)
+//   writeInterval    steps or seconds                (required)
+//   writeFormat      ascii | binary                  (default ascii)
+//   timePrecision    digits of time names            (default 6)
+//   precision        float | double                  (default double)
+//   backend          cpu | cuda | auto (-backend overrides)  (default auto)
+//   writeVTK         yes | no: read by the Allrun scripts (gcsphToVTK), not by the solver
+//   maxDensityVariation  instability stop on |rho/rho0 - 1|  (default 0.1)
+// system/sphSchemes
+//   kernel quintic; support R/delta0 (3); gradientCorrection yes; laplacianCorrection yes
+//   (the solver has only the corrected scheme: "no" is an error); massCorrection { Gamma (1) }
+//   shifting { beta (0.01) }; courantFactor (0.1); expectedMaxSpeed [m/s] (required with
+//   deltaT auto); minEigenRatioB (1e-3), minPivotRatioBhat (1e-5): correction fallbacks
+// constant/transportProperties: rho0, nu, cs (required), gamma (7), gFluid (0 0 0) [m/s^2]
+// system/particleDict: delta0, domain (with constant/boundaryConditions: the box faces)
+#include "core/CaseDirectory.hpp"
+#include "core/Dictionary.hpp"
+#include "core/FieldIO.hpp"
+#include "geometry/BoxDomain.hpp"
+#include "sph/FluidSolverSettings.hpp"
+
+#include <string>
+
+namespace gcsph::solve {
+
+enum class WriteControl { timeStep, runTime };
+
+struct SolveControl {
+  bool startFromLatest = false;
+  double startTime = 0;
+  double endTime = 0;
+  bool autoDeltaT = true;
+  WriteControl writeControl = WriteControl::timeStep;
+  double writeInterval = 0;
+  core::WriteFormat writeFormat = core::WriteFormat::ascii;
+  int timePrecision = 6;
+  bool doublePrecision = true;
+  std::string backend = "auto";
+  geometry::BoxDomain domain{};
+  sph::FluidSolverSettings fluid{};
+};
+
+struct CaseDictionaries {
+  core::Dictionary controlDict, sphSchemes, transportProperties, boundaryConditions, particleDict;
+  static CaseDictionaries read(const core::CaseDirectory& caseDir);
+};
+
+// Reads and checks every setting (unknown keys and bad values are FatalIOErrors naming
+// the file, line and keyword).
+SolveControl readSolveControl(const CaseDictionaries& d);
+
+}  // namespace gcsph::solve

@@ -1,0 +1,289 @@
+// gcsphSolve: the gradient-corrected WCSPH solver (DESIGN.md, Executables; issue 4: the
+// fluid part). Reads a case (SolveControl.hpp lists every setting and its default), the
+// start time folder (clouds fluid and boundary), advances the fluid with sph::FluidSolver
+// and writes time folders (TimeFolderWriter: atomic) with the same fields gcsphFillFluid
+// writes, and postProcessing/diagnostics/<startTime>/diagnostics.dat, one row per write.
+//
+// Stops:
+//   endTime reached                  -> last time written, exit 0
+//   SIGINT / SIGTERM                 -> the step in progress is finished, that time is
+//                                       written, exit 0 (restart with startFrom latestTime)
+//   instability (NaN, |rho/rho0 - 1| > maxDensityVariation, |u| > cs)
+//                                    -> one message naming step, time and worst particle,
+//                                       nothing written (the last good time stays), exit 1
+// Restart: startFrom latestTime continues from the last time folder; on the CPU a run
+// split in two gives the same files, bit for bit, as one run (FluidSolver keeps its state
+// in the store only, in the order the clouds are written; binary output is exact, ascii
+// output is exact to the digits FieldIO writes).
+#include "SolveControl.hpp"
+
+#include "core/Banner.hpp"
+#include "core/CaseDirectory.hpp"
+#include "core/CommandLine.hpp"
+#include "core/Error.hpp"
+#include "core/Log.hpp"
+#include "core/TimeFolderWriter.hpp"
+#include "core/TimeName.hpp"
+#include "parallel/Backend.hpp"
+#include "particles/CloudIO.hpp"
+#include "particles/ParticleStore.hpp"
+#include "sph/FluidSolver.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+using namespace gcsph;
+
+namespace {
+
+// The one piece of process-wide state: a signal can only set a flag (async-signal-safe).
+volatile std::sig_atomic_t stopRequested = 0;
+
+extern "C" void requestStop(int)
+{
+  stopRequested = 1;
+}
+
+template <class Real>
+using Store = particles::ParticleStore<Real>;
+
+// Fluid cloud then boundary cloud in one host store (the order FluidSolver keeps).
+template <class Real>
+Store<Real> readParticles(const std::filesystem::path& timeDir)
+{
+  const auto fluid = particles::readCloud<Real>(timeDir, "fluid", particles::CloudLayout::fluid);
+  const auto boundary = particles::readCloud<Real>(timeDir, "boundary", particles::CloudLayout::boundary);
+  Store<Real> all(parallel::Backend::cpu, fluid.size() + boundary.size());
+  auto a = all.view();
+  Index k = 0;
+  for (const auto* cloud : {&fluid, &boundary}) {
+    const auto c = cloud->view();
+    for (Index i = 0; i < c.n; ++i, ++k) {
+      a.position[k] = c.position[i];
+      a.velocity[k] = c.velocity[i];
+      a.rho[k] = c.rho[i];
+      a.p[k] = c.p[i];
+      a.mass[k] = c.mass[i];
+      a.kind[k] = c.kind[i];
+      a.normal[k] = c.normal[i];
+      a.area[k] = c.area[i];
+      a.bodyId[k] = c.bodyId[i];
+    }
+  }
+  for (Index i = 0; i < fluid.size(); ++i)
+    if (a.kind[i] != particles::ParticleKind::fluid)
+      throw core::Error(particles::cloudPath(timeDir, "fluid").string() + ": particle " + std::to_string(i) +
+                        " is not of kind fluid (0)");
+  for (Index i = fluid.size(); i < all.size(); ++i)
+    if (a.kind[i] == particles::ParticleKind::fluid)
+      throw core::Error(particles::cloudPath(timeDir, "boundary").string() + ": particle " +
+                        std::to_string(i - fluid.size()) + " is of kind fluid (0)");
+  return all;
+}
+
+// Particles [begin, end) of a host store.
+template <class Real>
+Store<Real> slice(const Store<Real>& all, Index begin, Index end)
+{
+  Store<Real> s(parallel::Backend::cpu, end - begin);
+  auto o = s.view();
+  const auto a = all.cview();
+  for (Index i = begin; i < end; ++i) {
+    const Index k = i - begin;
+    o.position[k] = a.position[i];
+    o.velocity[k] = a.velocity[i];
+    o.rho[k] = a.rho[i];
+    o.p[k] = a.p[i];
+    o.mass[k] = a.mass[i];
+    o.kind[k] = a.kind[i];
+    o.normal[k] = a.normal[i];
+    o.area[k] = a.area[i];
+    o.bodyId[k] = a.bodyId[i];
+  }
+  return s;
+}
+
+std::string num(double v, int digits = 6)
+{
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  return buf;
+}
+
+template <class Real>
+class Run {
+public:
+  Run(const core::CaseDirectory& caseDir, const solve::SolveControl& control, const parallel::Exec& exec,
+      const core::CaseDirectory::Time& start, core::Log& log)
+      : caseDir_(caseDir),
+        control_(control),
+        log_(log),
+        start_(start),
+        solver_(exec, control.fluid, readParticles<Real>(caseDir.timePath(start.name)))
+  {
+    const std::filesystem::path dir = caseDir.root() / "postProcessing" / "diagnostics" / start.name;
+    std::filesystem::create_directories(dir);
+    diagnosticsFile_ = dir / "diagnostics.dat";
+    std::ofstream out(diagnosticsFile_, std::ios::trunc);
+    out << "# gcsphSolve diagnostics (NUMERICS.md, Diagnostics), one row per write\n"
+           "# time kineticEnergy maxU minRho/rho0 maxRho/rho0 fallbacksB fallbacksBhat boundaryFallbacks "
+           "guardInterventions\n";
+    if (!out) throw core::Error("cannot write " + diagnosticsFile_.string());
+  }
+
+  int loop()
+  {
+    const double dt = control_.fluid.dt;
+    const double span = control_.endTime - start_.value;
+    const long long nSteps = span > 0 ? static_cast<long long>(std::ceil(span / dt - 1e-6)) : 0;
+    if (nSteps == 0) {
+      log_.info("Start time " + start_.name + " is at or after endTime " + num(control_.endTime) + ": nothing to do");
+      return 0;
+    }
+    log_.info("Time step " + num(dt, 8) + " s, " + std::to_string(nSteps) + " steps to endTime " +
+              num(control_.endTime) + ", " + std::to_string(solver_.store().size()) + " particles (" +
+              std::to_string(solver_.fluidCount()) + " fluid)");
+    const long long stepsPerWrite = control_.writeControl == solve::WriteControl::timeStep
+                                        ? static_cast<long long>(control_.writeInterval)
+                                        : 0;
+    double nextWrite = start_.value + control_.writeInterval;
+    const auto wallStart = std::chrono::steady_clock::now();
+    auto lastReport = wallStart;
+    for (long long step = 1; step <= nSteps; ++step) {
+      solver_.step();
+      const double t = start_.value + static_cast<double>(step) * dt;
+      if (const auto bad = solver_.checkStability()) {
+        std::ostringstream os;
+        os << "the simulation went unstable at step " << step << ", time " << num(t, 10) << ": fluid particle "
+           << bad->particle << " at (" << bad->x << " " << bad->y << " " << bad->z << ") has ";
+        if (bad->reason == "NaN")
+          os << "a NaN in its state";
+        else if (bad->reason == "density")
+          os << "|rho/rho0 - 1| = " << bad->value << " > maxDensityVariation " << control_.fluid.densityLimit;
+        else
+          os << "|u| = " << bad->value << " > cs = " << control_.fluid.cs;
+        os << ". Nothing was written for this time; the last written time folder is intact. Reduce deltaT "
+              "(courantFactor), raise cs, or check the initial state.";
+        throw core::Error(os.str());
+      }
+      bool write = step == nSteps;
+      if (stepsPerWrite > 0)
+        write = write || step % stepsPerWrite == 0;
+      else if (t >= nextWrite - 1e-6 * dt) {
+        write = true;
+        while (nextWrite <= t + 1e-6 * dt) nextWrite += control_.writeInterval;
+      }
+      const bool stop = stopRequested != 0;
+      if (write || stop) writeTime(t);
+      const auto now = std::chrono::steady_clock::now();
+      if (write || stop || now - lastReport > std::chrono::seconds(5)) {
+        lastReport = now;
+        const double elapsed = std::chrono::duration<double>(now - wallStart).count();
+        const double eta = elapsed / static_cast<double>(step) * static_cast<double>(nSteps - step);
+        const double rate = static_cast<double>(solver_.store().size()) * static_cast<double>(step) /
+                            (elapsed > 0 ? elapsed : 1e-300);
+        log_.info("Step " + std::to_string(step) + "/" + std::to_string(nSteps) + "  time " + num(t) + "  dt " +
+                  num(dt) + "  ETA " + num(eta, 3) + " s  " + num(rate, 3) + " particle-steps/s");
+      }
+      if (stop) {
+        log_.info("Stop requested (signal): wrote time " + core::timeName(t, control_.timePrecision) +
+                  "; continue with startFrom latestTime");
+        return 0;
+      }
+    }
+    return 0;
+  }
+
+private:
+  void writeTime(double t)
+  {
+    const std::string name = core::timeName(t, control_.timePrecision);
+    const Store<Real> host(solver_.store(), parallel::Backend::cpu);
+    const Index nf = solver_.fluidCount();
+    core::TimeFolderWriter writer(caseDir_, name);
+    particles::writeCloud(writer.path(), "fluid", slice(host, 0, nf), particles::CloudLayout::fluid,
+                          control_.writeFormat, name);
+    particles::writeCloud(writer.path(), "boundary", slice(host, nf, host.size()), particles::CloudLayout::boundary,
+                          control_.writeFormat, name);
+    writer.commit();
+    const sph::FluidSolverDiagnostics d = solver_.diagnostics();
+    std::ofstream out(diagnosticsFile_, std::ios::app);
+    out << name << ' ' << num(d.kineticEnergy, 10) << ' ' << num(d.maxSpeed, 10) << ' ' << num(d.minDensityRatio, 10)
+        << ' ' << num(d.maxDensityRatio, 10) << ' ' << d.fallbacksB << ' ' << d.fallbacksBhat << ' '
+        << d.boundaryFallbacks << ' ' << d.guardInterventions << '\n';
+    if (!out) throw core::Error("cannot append to " + diagnosticsFile_.string());
+    log_.info("Wrote time " + name + ": kinetic energy " + num(d.kineticEnergy) + " J, max |u| " + num(d.maxSpeed) +
+              " m/s, rho/rho0 in [" + num(d.minDensityRatio, 8) + ", " + num(d.maxDensityRatio, 8) +
+              "], fallbacks B " + std::to_string(d.fallbacksB) + " Bhat " + std::to_string(d.fallbacksBhat) +
+              " boundary " + std::to_string(d.boundaryFallbacks) + ", guard interventions " +
+              std::to_string(d.guardInterventions));
+  }
+
+  const core::CaseDirectory& caseDir_;
+  const solve::SolveControl& control_;
+  core::Log& log_;
+  core::CaseDirectory::Time start_;
+  sph::FluidSolver<Real> solver_;
+  std::filesystem::path diagnosticsFile_;
+};
+
+int run(int argc, char* argv[])
+{
+  core::CommonOptions common;
+  common.backend = true;
+  common.threads = true;
+  core::CommandLine cl("gcsphSolve",
+                       "Gradient-corrected weakly compressible SPH: advances the particles of the case from the start "
+                       "time of system/controlDict to endTime and writes time folders.",
+                       common);
+  if (auto rc = cl.parseOrExit(argc, argv)) return *rc;
+
+  const core::CaseDirectory caseDir(cl.casePath());
+  const solve::CaseDictionaries dicts = solve::CaseDictionaries::read(caseDir);
+  const solve::SolveControl control = solve::readSolveControl(dicts);
+  parallel::Exec exec;
+  exec.backend = parallel::parseBackend(cl.backend().value_or(control.backend));
+
+  if (cl.showBanner())
+    std::cout << core::Banner::collect("gcsphSolve", caseDir.root(),
+                                       std::string(parallel::backendName(exec.backend)) + ": " +
+                                           parallel::describeDevice(exec.backend))
+                     .str();
+  core::Log log(std::cout);
+  caseDir.removeStaleTemporaries();
+  core::CaseDirectory::Time start;
+  if (control.startFromLatest) {
+    start = caseDir.latestTime();
+  } else {
+    const auto times = caseDir.selectTimes(core::timeName(control.startTime, 17));
+    start = times.front();
+  }
+  log.settings("Settings of system/controlDict", dicts.controlDict.settingsUsed());
+  log.settings("Settings of system/sphSchemes", dicts.sphSchemes.settingsUsed());
+  log.settings("Settings of constant/transportProperties", dicts.transportProperties.settingsUsed());
+  log.settings("Settings of constant/boundaryConditions", dicts.boundaryConditions.settingsUsed());
+  log.settings("Settings of system/particleDict", dicts.particleDict.settingsUsed());
+  log.info(std::string("deltaT ") + (control.autoDeltaT ? "auto, (24): " : "") + num(control.fluid.dt, 10) +
+           " s; precision " + (control.doublePrecision ? "double" : "float") + "; back-end " +
+           std::string(parallel::backendName(exec.backend)) + "; starting from time " + start.name);
+
+  std::signal(SIGINT, requestStop);
+  std::signal(SIGTERM, requestStop);
+  const int rc = control.doublePrecision ? Run<double>(caseDir, control, exec, start, log).loop()
+                                         : Run<float>(caseDir, control, exec, start, log).loop();
+  log.info("End");
+  return rc;
+}
+
+}  // namespace
+
+int main(int argc, char* argv[])
+{
+  return core::runMain(argc, argv, run);
+}

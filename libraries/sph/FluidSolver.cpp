@@ -1,0 +1,339 @@
+// FluidSolver<Real>: one time step of the fluid (FluidSolver.hpp). A KERNEL_SOURCE: every
+// kernel below runs on the CPU (OpenMP) or, compiled by nvcc, on the GPU.
+#include "sph/FluidSolver.hpp"
+
+#include "core/Error.hpp"
+#include "parallel/Algorithms.hpp"
+#include "parallel/DeviceMemory.hpp"
+#include "parallel/ParallelFor.hpp"
+#include "parallel/Reduce.hpp"
+#include "sph/ContinuityRate.hpp"
+#include "sph/CorrectedGradient.hpp"
+#include "sph/CorrectedVectorGradient.hpp"
+#include "sph/CorrectedVectorLaplacian.hpp"
+#include "sph/FluidStepGuard.hpp"
+#include "sph/MomentumRate.hpp"
+#include "sph/PredictorCorrector.hpp"
+#include "sph/Shifting.hpp"
+#include "sph/SymmetryBoundary.hpp"
+#include "sph/WallPressure.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace gcsph::sph {
+
+namespace {
+
+using particles::ParticleKind;
+
+template <class Real>
+struct VolumeKernel {
+  parallel::Span<const Real> mass, rho;
+  parallel::Span<Real> volume;
+  GCSPH_HD void operator()(Index i) const { volume[i] = mass[i] / rho[i]; }
+};
+
+struct FluidFirstKey {
+  parallel::Span<const ParticleKind> kind;
+  parallel::Span<std::uint32_t> key;
+  GCSPH_HD void operator()(Index i) const { key[i] = kind[i] == ParticleKind::fluid ? 0u : 1u; }
+};
+
+// Commits the Jacobi sweep of the boundary conditions: p of wall, solid-surface and
+// symmetry particles from (25)/(27), u of symmetry particles from (27), rho from the
+// inverse of (4).
+template <class Real>
+struct ApplyBoundaryValues {
+  parallel::Span<const ParticleKind> kind;
+  parallel::Span<const Real> pNew;
+  parallel::Span<const Vec3<Real>> uNew;
+  EquationOfState<Real> eos;
+  parallel::Span<Real> p, rho;
+  parallel::Span<Vec3<Real>> u;
+  GCSPH_HD void operator()(Index i) const
+  {
+    const ParticleKind k = kind[i];
+    if (k == ParticleKind::fluid) return;
+    p[i] = pNew[i];
+    rho[i] = eos.density(pNew[i]);
+    if (k == ParticleKind::symmetry) u[i] = uNew[i];
+  }
+};
+
+template <class Real>
+struct PressureAcceleration {
+  parallel::Span<const Vec3<Real>> gradP;
+  parallel::Span<const Real> rho;
+  parallel::Span<Vec3<Real>> accel;
+  GCSPH_HD void operator()(Index i) const { accel[i] = gradP[i] / rho[i]; }
+};
+
+template <class Real>
+struct FluidSpeed {
+  parallel::Span<const ParticleKind> kind;
+  parallel::Span<const Vec3<Real>> u;
+  GCSPH_HD Real operator()(Index i) const { return kind[i] == ParticleKind::fluid ? norm(u[i]) : Real(0); }
+};
+
+struct CountInt {
+  parallel::Span<const std::int32_t> v;
+  GCSPH_HD Index operator()(Index i) const { return v[i]; }
+};
+
+// Over the fluid range [0, nFluid) of the canonical order.
+template <class Real>
+struct KineticEnergy {
+  parallel::Span<const Real> mass;
+  parallel::Span<const Vec3<Real>> u;
+  GCSPH_HD double operator()(Index i) const
+  {
+    return 0.5 * static_cast<double>(mass[i]) * static_cast<double>(norm2(u[i]));
+  }
+};
+template <class Real>
+struct Speed {
+  parallel::Span<const Vec3<Real>> u;
+  GCSPH_HD double operator()(Index i) const { return static_cast<double>(norm(u[i])); }
+};
+template <class Real>
+struct DensityRatio {
+  parallel::Span<const Real> rho;
+  double invRho0;
+  GCSPH_HD double operator()(Index i) const { return static_cast<double>(rho[i]) * invRho0; }
+};
+// max(|rho/rho0 - 1| / limit, |u| / cs), +inf for NaN anywhere in the particle's state.
+template <class Real>
+struct Severity {
+  parallel::Span<const Real> rho, p;
+  parallel::Span<const Vec3<Real>> u, x;
+  double invRho0, invLimit, invCs;
+  GCSPH_HD double operator()(Index i) const
+  {
+    const double d = std::fabs(static_cast<double>(rho[i]) * invRho0 - 1.0) * invLimit;
+    const double s = static_cast<double>(norm(u[i])) * invCs;
+    const double sum = static_cast<double>(rho[i]) + static_cast<double>(p[i]) + static_cast<double>(u[i].x + u[i].y + u[i].z) +
+                       static_cast<double>(x[i].x + x[i].y + x[i].z);
+    if (!(sum == sum)) return std::numeric_limits<double>::infinity();
+    return d > s ? d : s;
+  }
+};
+
+template <class T>
+void copyArray(const parallel::Exec& exec, parallel::DeviceArray<T>& dst, const parallel::DeviceArray<T>& src)
+{
+  dst.resize(src.size());
+  parallel::copyBytes(exec.backend, dst.data(), exec.backend, src.data(), src.bytes());
+}
+
+void checkSettings(const FluidSolverSettings& s)
+{
+  const auto need = [](bool ok, const std::string& what) {
+    if (!ok) throw core::Error("fluid solver: " + what);
+  };
+  need(s.delta0 > 0, "delta0 must be positive");
+  need(s.support > 0, "support must be positive");
+  need(s.rho0 > 0, "rho0 must be positive");
+  need(s.nu >= 0, "nu must not be negative");
+  need(s.cs > 0, "cs must be positive");
+  need(s.gamma >= 1, "gamma must be at least 1");
+  need(s.Gamma >= 0, "massCorrection/Gamma must not be negative");
+  need(s.beta >= 0, "shifting/beta must not be negative");
+  need(s.dt > 0 && std::isfinite(s.dt), "the time step must be positive");
+  need(s.densityLimit > 0, "the density limit must be positive");
+  for (int a = 0; a < 3; ++a) need(s.upper[a] > s.lower[a], "the domain box must have min < max on every axis");
+}
+
+template <class Real>
+PeriodicBox<Real> makeBox(const FluidSolverSettings& s)
+{
+  PeriodicBox<Real> box;
+  box.lower = s.lower.cast<Real>();
+  box.length = (s.upper - s.lower).cast<Real>();
+  for (int a = 0; a < 3; ++a) box.periodic[a] = s.periodic[static_cast<std::size_t>(a)];
+  return box;
+}
+
+}  // namespace
+
+template <class Real>
+FluidSolver<Real>::FluidSolver(const parallel::Exec& exec, const FluidSolverSettings& settings, const Store& particles)
+    : exec_(exec),
+      settings_((checkSettings(settings), settings)),
+      store_(particles, exec.backend),
+      eos_{static_cast<Real>(settings.rho0), static_cast<Real>(settings.cs), static_cast<Real>(settings.gamma)},
+      kernel_(static_cast<Real>(settings.support * settings.delta0) / QuinticKernel<Real>::kappa),
+      box_(makeBox<Real>(settings)),
+      search_(exec, box_, static_cast<Real>(settings.support * settings.delta0)),
+      ws_(exec.backend)
+{
+  const Index n = store_.size();
+  for (auto* a : {&volume_, &rho0_, &drhodt_, &pNew_}) *a = Array<Real>(exec_.backend, n);
+  for (auto* a : {&u0_, &dudt_, &lapU_, &gradP_, &accel_, &uNew_, &shift_}) *a = Array<Vec3<Real>>(exec_.backend, n);
+  gradU_ = Array<Mat3<Real>>(exec_.backend, n);
+  b_ = Array<SymTensor3<Real>>(exec_.backend, n);
+  bhat_ = Array<SymTensor3<Real>>(exec_.backend, n);
+  for (auto* a : {&flags_, &boundaryFellBack_, &intervened_}) *a = Array<std::int32_t>(exec_.backend, n);
+  permutation_ = Array<Index>(exec_.backend, n);
+  keys_ = Array<std::uint32_t>(exec_.backend, n);
+  const auto kinds = store_.kind().toHost();
+  for (const auto k : kinds) nFluid_ += k == ParticleKind::fluid ? 1 : 0;
+  partitionFluidFirst();
+}
+
+template <class Real>
+void FluidSolver<Real>::partitionFluidFirst()
+{
+  const Index n = store_.size();
+  parallel::parallelFor(exec_, n, FluidFirstKey{store_.kind().cview(), keys_.view()});
+  parallel::iota(exec_, permutation_.view());
+  parallel::stableSortByKey(exec_, keys_.view(), permutation_.view(), ws_, 1);
+  store_.reorder(exec_, permutation_);
+}
+
+template <class Real>
+void FluidSolver<Real>::evaluateRates(const CsrNeighbourView<Real>& nv)
+{
+  const Index n = store_.size();
+  const ParticleRange all = ParticleRange::all(n);
+  auto v = store_.view();
+  const auto c = store_.cview();
+  parallel::parallelFor(exec_, n, VolumeKernel<Real>{c.mass, c.rho, volume_.view()});
+  // Recomputed per stage: positions are those of the step, but V = m / rho changes.
+  fallbacks_ = computeCorrectionTensors<Real>(exec_, kernel_, nv, volume_.cview(), all,
+                                              {b_.view(), bhat_.view(), flags_.view()}, search_.workspace(),
+                                              settings_.correction);
+  const OperatorFields<Real> fields{volume_.cview(), b_.cview(), bhat_.cview()};
+  correctedVectorGradient<Real>(exec_, kernel_, nv, fields, c.velocity, all, gradU_.view());
+  correctedVectorLaplacian<Real>(exec_, kernel_, nv, fields, c.velocity, gradU_.cview(), all, lapU_.view());
+
+  // Boundary values: one Jacobi sweep from the current neighbour values.
+  const Real nu = static_cast<Real>(settings_.nu);
+  const Vec3<Real> g = settings_.gFluid.cast<Real>();
+  parallel::fill(exec_, boundaryFellBack_.view(), std::int32_t(0));
+  wallPressure<Real>(exec_, kernel_, nv, fields,
+                     WallPressureInputs<Real>{c.kind, c.normal, c.rho, c.p, lapU_.cview(), {}, nu, g}, all,
+                     WallPressureOutput<Real>{pNew_.view(), boundaryFellBack_.view()});
+  symmetryBoundary<Real>(exec_, kernel_, nv, fields, SymmetryBoundaryInputs<Real>{c.kind, c.normal, c.p, c.velocity},
+                         all, SymmetryBoundaryOutput<Real>{pNew_.view(), uNew_.view(), boundaryFellBack_.view()});
+  parallel::parallelFor(exec_, n,
+                        ApplyBoundaryValues<Real>{c.kind, pNew_.cview(), uNew_.cview(), eos_, v.p, v.rho, v.velocity});
+  boundaryFallbacks_ = parallel::reduceSum<Index>(exec_, n, CountInt{boundaryFellBack_.cview()}, ws_);
+
+  correctedGradient<Real>(exec_, kernel_, nv, fields, c.p, all, gradP_.view());
+  parallel::parallelFor(exec_, n, PressureAcceleration<Real>{gradP_.cview(), c.rho, accel_.view()});
+  continuityRate<Real>(exec_, kernel_, nv, fields,
+                       ContinuityRateInputs<Real>{c.kind, c.rho, c.p, gradU_.cview(), accel_.cview(),
+                                                  static_cast<Real>(settings_.Gamma), static_cast<Real>(settings_.dt)},
+                       all, drhodt_.view());
+  parallel::parallelFor(exec_, n, MomentumRate<Real>{c.kind, accel_.cview(), lapU_.cview(), nu, g, dudt_.view()});
+}
+
+template <class Real>
+void FluidSolver<Real>::step()
+{
+  const Index n = store_.size();
+  const Real dt = static_cast<Real>(settings_.dt);
+  {
+    const parallel::Span<const Index> perm = search_.sort(store_.position().cview());
+    parallel::copyBytes(exec_.backend, permutation_.data(), exec_.backend, perm.data(), permutation_.bytes());
+    store_.reorder(exec_, permutation_);
+  }
+  const CsrNeighbourView<Real> nv = [&] {
+    const auto positions = store_.position().cview();
+    search_.buildCsr(positions);
+    return search_.csr(positions);
+  }();
+  auto v = store_.view();
+  const auto c = store_.cview();
+  copyArray(exec_, u0_, store_.velocity());
+  copyArray(exec_, rho0_, store_.rho());
+  const StepStartState<Real> start{u0_.cview(), rho0_.cview()};
+  const FluidRates<Real> rates{dudt_.cview(), drhodt_.cview()};
+
+  evaluateRates(nv);
+  parallel::parallelFor(exec_, n, PredictorStage<Real>{c.kind, start, rates, dt, eos_, v.velocity, v.rho, v.p});
+  evaluateRates(nv);
+  parallel::parallelFor(exec_, n, CorrectorStage<Real>{c.kind, start, rates, dt, eos_, v.velocity, v.rho, v.p});
+  parallel::parallelFor(exec_, n, PositionUpdate<Real>{c.kind, c.velocity, dt, v.position});
+
+  if (settings_.beta > 0) {
+    const Real uMax = parallel::reduceMax<Real>(exec_, n, FluidSpeed<Real>{c.kind, c.velocity}, ws_);
+    const ShiftingInputs<Real> in{c.kind, c.normal, static_cast<Real>(settings_.support * settings_.delta0),
+                                  static_cast<Real>(settings_.delta0),
+                                  static_cast<Real>(settings_.beta) * uMax * dt};
+    parallel::parallelFor(exec_, n, ShiftingDisplacement<Real, CsrNeighbourView<Real>>{nv, in, shift_.view()});
+    parallel::parallelFor(exec_, n,
+                          ShiftingApply<Real>{c.kind, shift_.cview(), gradU_.cview(), gradP_.cview(), eos_, v.position,
+                                              v.velocity, v.rho, v.p});
+  }
+  parallel::parallelFor(exec_, n,
+                        FluidStepGuard<Real>{c.kind, box_, static_cast<Real>(settings_.delta0 / 4), v.position,
+                                             v.velocity, intervened_.view()});
+  guardInterventions_ += parallel::reduceSum<Index>(exec_, n, CountInt{intervened_.cview()}, ws_);
+  partitionFluidFirst();
+}
+
+template <class Real>
+std::optional<FluidSolverInstability> FluidSolver<Real>::checkStability()
+{
+  const auto c = store_.cview();
+  const Severity<Real> sev{c.rho, c.p, c.velocity, c.position, 1.0 / settings_.rho0, 1.0 / settings_.densityLimit,
+                           1.0 / settings_.cs};
+  const double worst = parallel::reduceMax<double>(exec_, nFluid_, sev, ws_);
+  if (worst <= 1.0) return std::nullopt;
+  // Find the worst particle on the host (rare: the run is about to stop).
+  const Store host(store_, parallel::Backend::cpu);
+  const auto h = host.cview();
+  const Severity<Real> hs{h.rho, h.p, h.velocity, h.position, sev.invRho0, sev.invLimit, sev.invCs};
+  Index wi = 0;
+  double wv = -1;
+  for (Index i = 0; i < nFluid_; ++i) {
+    const double s = hs(i);
+    if (s > wv) {
+      wv = s;
+      wi = i;
+    }
+  }
+  FluidSolverInstability r;
+  r.particle = wi;
+  const double dRho = std::fabs(static_cast<double>(h.rho[wi]) / settings_.rho0 - 1.0);
+  const double speed = static_cast<double>(norm(h.velocity[wi]));
+  if (std::isinf(wv) || !std::isfinite(dRho) || !std::isfinite(speed)) {
+    r.reason = "NaN";
+    r.value = std::numeric_limits<double>::quiet_NaN();
+  } else if (dRho / settings_.densityLimit >= speed / settings_.cs) {
+    r.reason = "density";
+    r.value = dRho;
+  } else {
+    r.reason = "speed";
+    r.value = speed;
+  }
+  r.x = static_cast<double>(h.position[wi].x);
+  r.y = static_cast<double>(h.position[wi].y);
+  r.z = static_cast<double>(h.position[wi].z);
+  return r;
+}
+
+template <class Real>
+FluidSolverDiagnostics FluidSolver<Real>::diagnostics()
+{
+  const auto c = store_.cview();
+  FluidSolverDiagnostics d;
+  d.kineticEnergy = parallel::reduceSum<double>(exec_, nFluid_, KineticEnergy<Real>{c.mass, c.velocity}, ws_);
+  d.maxSpeed = nFluid_ > 0 ? parallel::reduceMax<double>(exec_, nFluid_, Speed<Real>{c.velocity}, ws_) : 0.0;
+  const DensityRatio<Real> ratio{c.rho, 1.0 / settings_.rho0};
+  d.minDensityRatio = nFluid_ > 0 ? parallel::reduceMin<double>(exec_, nFluid_, ratio, ws_) : 1.0;
+  d.maxDensityRatio = nFluid_ > 0 ? parallel::reduceMax<double>(exec_, nFluid_, ratio, ws_) : 1.0;
+  d.fallbacksB = fallbacks_.b;
+  d.fallbacksBhat = fallbacks_.bhat;
+  d.boundaryFallbacks = boundaryFallbacks_;
+  d.guardInterventions = guardInterventions_;
+  return d;
+}
+
+template class FluidSolver<float>;
+template class FluidSolver<double>;
+
+}  // namespace gcsph::sph

@@ -1,0 +1,105 @@
+#pragma once
+// FluidSolver<Real>: the fluid part of gcsphSolve (issue 4): one time step of the
+// gradient-corrected WCSPH scheme of NUMERICS.md on ONE ParticleStore holding the fluid
+// and the boundary particles, written once for the CPU and CUDA back-ends.
+//
+// One step (step()):
+//   1. sort by cell and build the CSR neighbour list (positions are fixed during the two
+//      stages, so one list serves both evaluations of F);
+//   2. save f^n = (u, rho) of the fluid;
+//   3. F(f^n), predictor (20); F(f*), corrector (21)-(22); p from (4) after each stage;
+//   4. positions (23), shifting (17)-(19) (only fluid), the wall guard (FluidStepGuard.hpp);
+//   5. stable partition: fluid particles first, then boundary particles, each in the
+//      order of the cell sort. Between steps the store is in this canonical order, which is
+//      also the order of the written clouds (fluid, then boundary): a run restarted from a
+//      time folder continues bit for bit as the uninterrupted run (on one back-end).
+//
+// One evaluation of F (evaluateRates), at the state the store holds:
+//   V = m / rho for all; the correction pass B (10), Bhat (11), recomputed at EVERY stage
+//   because the volumes change with rho (positions do not); grad^c u (Mat3) and
+//   lap^c u for all; boundary values, a Jacobi sweep from the current neighbour values:
+//   wall and solid-surface p by (25), symmetry p and u by (27), boundary rho from the
+//   inverse of (4) (their volumes enter the next stage); grad^c p and a = grad^c p / rho
+//   for all; then for the fluid d rho/dt by (14) (Gamma = 0: (12)) and du/dt by (13).
+// Boundary velocities of walls are what the store holds (0 or the lid velocity, from the
+// time folder); the solver never changes them.
+//
+// Shifting uses the gradients of the last stage (at r^n, state f*) for the Taylor
+// correction (18)-(19) and the step's neighbour list with the moved positions (Shifting.hpp).
+#include "parallel/DeviceArray.hpp"
+#include "parallel/Exec.hpp"
+#include "parallel/Workspace.hpp"
+#include "particles/ParticleStore.hpp"
+#include "sph/CorrectionTensors.hpp"
+#include "sph/CsrNeighbourView.hpp"
+#include "sph/EquationOfState.hpp"
+#include "sph/FluidSolverDiagnostics.hpp"
+#include "sph/FluidSolverSettings.hpp"
+#include "sph/Mat3.hpp"
+#include "sph/NeighbourSearch.hpp"
+#include "sph/PeriodicBox.hpp"
+#include "sph/QuinticKernel.hpp"
+#include "sph/SymTensor3.hpp"
+
+#include <cstdint>
+#include <optional>
+
+namespace gcsph::sph {
+
+template <class Real>
+class FluidSolver {
+public:
+  using Store = particles::ParticleStore<Real>;
+
+  // Takes the particles (any memory space; moved to exec's) and puts them in the
+  // canonical order (fluid first). Throws core::Error for bad settings.
+  FluidSolver(const parallel::Exec& exec, const FluidSolverSettings& settings, const Store& particles);
+
+  // One time step (see above). Throws DomainCheckError if a particle left the box on a
+  // non-periodic axis despite the guard (cannot happen with finite positions) or became NaN.
+  void step();
+
+  // The instability stop (NUMERICS.md, Diagnostics): NaN, |rho/rho0 - 1| > densityLimit
+  // or |u| > cs on a fluid particle. Empty when the state is good.
+  std::optional<FluidSolverInstability> checkStability();
+
+  FluidSolverDiagnostics diagnostics();
+
+  // The particles, fluid first ([0, fluidCount())), then boundary, between steps.
+  const Store& store() const { return store_; }
+  Index fluidCount() const { return nFluid_; }
+  const FluidSolverSettings& settings() const { return settings_; }
+  const parallel::Exec& exec() const { return exec_; }
+  EquationOfState<Real> equationOfState() const { return eos_; }
+
+private:
+  void partitionFluidFirst();
+  void evaluateRates(const CsrNeighbourView<Real>& nv);
+
+  parallel::Exec exec_;
+  FluidSolverSettings settings_;
+  Store store_;
+  Index nFluid_ = 0;
+  EquationOfState<Real> eos_;
+  QuinticKernel<Real> kernel_;
+  PeriodicBox<Real> box_;
+  NeighbourSearch<Real> search_;
+  parallel::Workspace ws_;
+  template <class T>
+  using Array = parallel::DeviceArray<T>;
+  Array<Index> permutation_;
+  Array<std::uint32_t> keys_;
+  Array<Real> volume_, rho0_, drhodt_, pNew_;
+  Array<Vec3<Real>> u0_, dudt_, lapU_, gradP_, accel_, uNew_, shift_;
+  Array<Mat3<Real>> gradU_;
+  Array<SymTensor3<Real>> b_, bhat_;
+  Array<std::int32_t> flags_, boundaryFellBack_, intervened_;
+  CorrectionFallbacks fallbacks_{};
+  Index boundaryFallbacks_ = 0;
+  long long guardInterventions_ = 0;
+};
+
+extern template class FluidSolver<float>;
+extern template class FluidSolver<double>;
+
+}  // namespace gcsph::sph

@@ -1,0 +1,100 @@
+#pragma once
+// A symmetry plane (27) (NUMERICS.md 2.5): u.n = 0 (Dirichlet), d(u_t)/dn = 0 and
+// dp/dn = 0 (Neumann). For a prescribed normal derivative df/dn, (27) is
+//   f_i = ( n.sum_j V_j f_j B_i grad W_ij - df/dn ) / ( n.sum_j V_j B_i grad W_ij ),
+// i.e. n . grad^c f_i = df/dn solved for f_i. Here df/dn = 0 for p and for every
+// component of u; the normal component of the resulting u is then removed (u.n = 0),
+// which leaves the tangential components with zero normal derivative. Sums run over all
+// neighbours with their CURRENT values (Jacobi: results go to separate arrays). Where the
+// denominator is degenerate (no fluid along the normal) the particle keeps its values and
+// is flagged, as in WallPressure.hpp.
+#include "parallel/Exec.hpp"
+#include "parallel/Span.hpp"
+#include "parallel/Vec3.hpp"
+#include "particles/ParticleKind.hpp"
+#include "sph/KernelConcept.hpp"
+#include "sph/Mat3.hpp"
+#include "sph/OperatorFields.hpp"
+#include "sph/PairPass.hpp"
+#include "sph/WallPressure.hpp"
+
+#include <cstdint>
+
+namespace gcsph::sph {
+
+template <class Real>
+struct SymmetryBoundaryInputs {
+  parallel::Span<const particles::ParticleKind> kind{};
+  parallel::Span<const Vec3<Real>> normal{};
+  parallel::Span<const Real> p{};
+  parallel::Span<const Vec3<Real>> u{};
+};
+
+template <class Real>
+struct SymmetryBoundaryOutput {
+  parallel::Span<Real> p{};              // written for symmetry particles
+  parallel::Span<Vec3<Real>> u{};        // written for symmetry particles
+  parallel::Span<std::int32_t> fellBack{};
+};
+
+template <class Real, SphKernel K>
+struct SymmetryBoundaryEvaluator {
+  using RealType = Real;
+  struct Accumulator {
+    Vec3<Real> sV;   // sum_j V_j grad W_ij
+    Vec3<Real> sP;   // sum_j V_j p_j grad W_ij
+    Mat3<Real> sU;   // sum_j V_j grad W_ij (x) u_j
+    Real scale;      // sum_j V_j |grad W_ij|
+    bool active;
+  };
+
+  K kernel;
+  OperatorFields<Real> fields;
+  SymmetryBoundaryInputs<Real> in;
+  SymmetryBoundaryOutput<Real> out;
+
+  GCSPH_HD Accumulator begin(Index i) const
+  {
+    return Accumulator{{}, {}, Mat3<Real>{}, Real(0), in.kind[i] == particles::ParticleKind::symmetry};
+  }
+  GCSPH_HD void pair(Accumulator& acc, Index, Index j, const Vec3<Real>& rij, Real r) const
+  {
+    if (!acc.active) return;
+    const Real dw = kernel.dwdr(r);
+    const Real vj = fields.volumes[j];
+    const Vec3<Real> g = (vj * dw / r) * rij;
+    acc.sV += g;
+    acc.sP += in.p[j] * g;
+    acc.sU.addOuter(g, in.u[j]);
+    acc.scale -= vj * dw;
+  }
+  GCSPH_HD void finish(Index i, const Accumulator& acc) const
+  {
+    if (!acc.active) return;
+    const Vec3<Real> n = in.normal[i];
+    const Vec3<Real> bn = fields.b[i] * n;
+    const Real den = dot(bn, acc.sV);
+    if (!(den > wallPressureMinDenominatorRatio<Real> * acc.scale)) {
+      out.p[i] = in.p[i];
+      out.u[i] = in.u[i];
+      out.fellBack[i] = 1;
+      return;
+    }
+    const Real invDen = Real(1) / den;
+    out.p[i] = dot(bn, acc.sP) * invDen;
+    const Vec3<Real> u = transposeTimes(acc.sU, bn) * invDen;  // u_b = sum_a (B n)_a sU_ab / den
+    out.u[i] = u - dot(u, n) * n;
+    out.fellBack[i] = 0;
+  }
+};
+
+// (27) for the symmetry particles of `range`; other particles are untouched.
+template <class Real, SphKernel K, class NV>
+void symmetryBoundary(const parallel::Exec& exec, const K& kernel, const NV& nv, const OperatorFields<Real>& fields,
+                      const SymmetryBoundaryInputs<Real>& in, ParticleRange range,
+                      const SymmetryBoundaryOutput<Real>& out)
+{
+  runPairPass(exec, nv, range, SymmetryBoundaryEvaluator<Real, K>{kernel, fields, in, out});
+}
+
+}  // namespace gcsph::sph

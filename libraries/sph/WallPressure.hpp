@@ -1,0 +1,103 @@
+#pragma once
+// The Neumann pressure of wall and solid-surface particles (25) (NUMERICS.md 2.5):
+//   p_i = ( n.sum_j V_j (p_j/rho_j) B_i grad W_ij - n.(nu lap^c u)_i - n.g_fluid + n.(du/dt)_i )
+//         / ( n.sum_j (V_j/rho_j) B_i grad W_ij ),
+// the momentum equation projected on the wall normal n_i, with grad p / rho discretised as
+// sum_j V_j (p_j - p_i) / rho_j B_i grad W_ij. Sums run over all neighbours (fluid and
+// boundary); p_j are the CURRENT values (a Jacobi sweep: the result is written to a
+// separate array, so the pass reads no value it writes). (du/dt)_i is the wall's own
+// acceleration: 0 for a fixed or uniformly moving wall (an empty span), (33) on a solid.
+// Fallback: where the denominator is not clearly positive (a boundary particle that sees
+// no fluid along its normal) the particle keeps its current pressure; such particles are
+// counted by the caller through the `fellBack` flag.
+#include "parallel/Exec.hpp"
+#include "parallel/Span.hpp"
+#include "parallel/Vec3.hpp"
+#include "particles/ParticleKind.hpp"
+#include "sph/KernelConcept.hpp"
+#include "sph/OperatorFields.hpp"
+#include "sph/PairPass.hpp"
+
+#include <cstdint>
+
+namespace gcsph::sph {
+
+template <class Real>
+struct WallPressureInputs {
+  parallel::Span<const particles::ParticleKind> kind{};
+  parallel::Span<const Vec3<Real>> normal{};  // unit, into the fluid
+  parallel::Span<const Real> rho{};
+  parallel::Span<const Real> p{};
+  parallel::Span<const Vec3<Real>> lapU{};       // lap^c u of the boundary particle
+  parallel::Span<const Vec3<Real>> wallAccel{};  // (du/dt)_i; empty: 0
+  Real nu = Real(0);
+  Vec3<Real> gFluid{};
+};
+
+template <class Real>
+struct WallPressureOutput {
+  parallel::Span<Real> p{};                    // written for wall and solid-surface particles
+  parallel::Span<std::int32_t> fellBack{};     // 1 where the denominator fell back, else 0
+};
+
+// Relative size below which the denominator of (25) is taken as degenerate.
+template <class Real>
+inline constexpr Real wallPressureMinDenominatorRatio = Real(1e-3);
+
+template <class Real, SphKernel K>
+struct WallPressureEvaluator {
+  using RealType = Real;
+  struct Accumulator {
+    Vec3<Real> num;   // sum_j V_j p_j / rho_j grad W_ij
+    Vec3<Real> den;   // sum_j V_j / rho_j grad W_ij
+    Real scale;       // sum_j V_j / rho_j |grad W_ij|
+    bool active;
+  };
+
+  K kernel;
+  OperatorFields<Real> fields;
+  WallPressureInputs<Real> in;
+  WallPressureOutput<Real> out;
+
+  GCSPH_HD static bool handles(particles::ParticleKind k)
+  {
+    return k == particles::ParticleKind::wall || k == particles::ParticleKind::solidSurface;
+  }
+  GCSPH_HD Accumulator begin(Index i) const { return Accumulator{{}, {}, Real(0), handles(in.kind[i])}; }
+  GCSPH_HD void pair(Accumulator& acc, Index, Index j, const Vec3<Real>& rij, Real r) const
+  {
+    if (!acc.active) return;
+    const Real dw = kernel.dwdr(r);
+    const Real w = fields.volumes[j] / in.rho[j];
+    const Vec3<Real> gradW = (dw / r) * rij;
+    acc.num += (w * in.p[j]) * gradW;
+    acc.den += w * gradW;
+    acc.scale -= w * dw;  // dw <= 0
+  }
+  GCSPH_HD void finish(Index i, const Accumulator& acc) const
+  {
+    if (!acc.active) return;
+    const Vec3<Real> n = in.normal[i];
+    const Vec3<Real> bn = fields.b[i] * n;  // n . B x = (B n) . x, B symmetric
+    const Real den = dot(bn, acc.den);
+    if (!(den > wallPressureMinDenominatorRatio<Real> * acc.scale)) {
+      out.p[i] = in.p[i];
+      out.fellBack[i] = 1;
+      return;
+    }
+    Real rhs = dot(bn, acc.num) - in.nu * dot(n, in.lapU[i]) - dot(n, in.gFluid);
+    if (in.wallAccel.size() > 0) rhs += dot(n, in.wallAccel[i]);
+    out.p[i] = rhs / den;
+    out.fellBack[i] = 0;
+  }
+};
+
+// (25) for the wall and solid-surface particles of `range`; other particles are untouched.
+template <class Real, SphKernel K, class NV>
+void wallPressure(const parallel::Exec& exec, const K& kernel, const NV& nv, const OperatorFields<Real>& fields,
+                  const WallPressureInputs<Real>& in, ParticleRange range, const WallPressureOutput<Real>& out)
+{
+  runPairPass(exec, nv, range, WallPressureEvaluator<Real, K>{kernel, fields, in, out});
+}
+
+}  // namespace gcsph::sph

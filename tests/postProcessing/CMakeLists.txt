@@ -1,0 +1,12 @@
+# The post-processing executables through their command lines, on a cavity case made by
+# gcsphFillFluid (delta0 = 0.05) with known fields written into its time folders.
+gcsph_add_test(postProcessingTest
+  SOURCES PostProcessingTest.cpp
+  DEPENDS gcsph::io gcsph::core)
+set(gcsphPostTools gcsphFillFluid gcsphSample gcsphCompareLines)
+if(GCSPH_WITH_VTK)
+  list(APPEND gcsphPostTools gcsphToVTK)
+  target_link_libraries(postProcessingTest PRIVATE VTK::IOXML VTK::CommonCore VTK::CommonDataModel)
+endif()
+add_dependencies(postProcessingTest ${gcsphPostTools})
+target_compile_definitions(postProcessingTest PRIVATE GCSPH_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
