@@ -130,10 +130,14 @@ BoundaryLayer boundaryLayer(const BoxDomain& domain, double delta0)
           anyWall = anyWall || t == FaceCondition::noSlip || t == FaceCondition::movingWall;
         }
         if (planes == 0) continue;  // an interior lattice site: fluid, not boundary
+        // The lid's velocity reaches its edges: at the lid corner of the cavity a fixed
+        // corner particle next to lid particles made the flow under the corner blow up at
+        // Gamma = 1 (delta0 = 0.05), the lid's velocity there did not. The corner is a
+        // velocity singularity either way; this choice keeps the lid's row uniform.
         Vec3d normal{};
         Vec3d velocity{};
-        bool allMoving = true;
-        bool first = true;
+        int moving = 0;
+        bool agree = true;
         for (int a = 0; a < 3; ++a) {
           if (tags[a] == 0) continue;
           const int face = 2 * a + tags[a] - 1;
@@ -141,16 +145,16 @@ BoundaryLayer boundaryLayer(const BoxDomain& domain, double delta0)
           const bool isWall = f.type == FaceCondition::noSlip || f.type == FaceCondition::movingWall;
           if (anyWall && !isWall) continue;  // wall over symmetry at a mixed edge
           normal += BoxDomain::inwardNormal(face);
-          if (isWall) {
-            if (f.type != FaceCondition::movingWall || (!first && !(f.wallVelocity == velocity))) allMoving = false;
-            if (first) velocity = f.wallVelocity;
-            first = false;
+          if (f.type == FaceCondition::movingWall) {
+            if (moving > 0 && !(f.wallVelocity == velocity)) agree = false;
+            velocity = f.wallVelocity;
+            ++moving;
           }
         }
         out.position.push_back(Vec3d{cx.x, cy.x, cz.x});
         out.normal.push_back(normal / norm(normal));
         out.area.push_back(planes == 1 ? delta0 * delta0 : 0.0);
-        out.velocity.push_back(anyWall && allMoving ? velocity : Vec3d{});
+        out.velocity.push_back(moving > 0 && agree ? velocity : Vec3d{});
         out.kind.push_back(anyWall ? BoundarySiteKind::wall : BoundarySiteKind::symmetry);
       }
   return out;

@@ -10,8 +10,9 @@
 // Every site appears once (no doubled particle at an edge or corner).
 //
 // Edges and corners: the particle takes the kind of its strongest face (wall over
-// symmetry), the velocity of its wall faces (a moving wall only when every wall face there
-// moves with the same velocity; noSlip wins at a lid corner), and as normal the normalised
+// symmetry), the velocity of its moving-wall faces (a lid's velocity extends to its edges
+// and corners, also where it meets a noSlip wall; where moving walls of different
+// velocities meet, zero), and as normal the normalised
 // sum of the inward normals of the faces of that winning kind (so a wall-symmetry edge is a
 // wall point with the wall's normal, as in the mirrored domain). Face particles carry the
 // area delta0^2 of their patch; edge and corner particles carry dS = 0: the face patches

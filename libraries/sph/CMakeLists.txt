@@ -7,4 +7,4 @@ foreach(part ${gcsphSphParts})
   include(${part})
 endforeach()
 gcsph_add_library(sph SOURCES ${GCSPH_SPH_SOURCES} KERNEL_SOURCES ${GCSPH_SPH_KERNEL_SOURCES}
-  DEPENDS gcsph::parallel gcsph::core)
+  DEPENDS gcsph::particles gcsph::parallel gcsph::core)

@@ -21,19 +21,17 @@
 
 namespace gcsph::sph {
 
-template <class Real>
-struct ContinuityRateInputs {
+template <class Real> struct ContinuityRateInputs {
   parallel::Span<const particles::ParticleKind> kind{};
   parallel::Span<const Real> rho{};
   parallel::Span<const Real> p{};
-  parallel::Span<const Mat3<Real>> gradU{};  // (grad^c u)_ab = d u_b / d x_a
-  parallel::Span<const Vec3<Real>> accel{};  // a = grad^c p / rho, every particle
-  Real Gamma = Real(0);                      // (14); 0: plain (12)
-  Real dt = Real(0);                         // the time step of (14)
+  parallel::Span<const Mat3<Real>> gradU{}; // (grad^c u)_ab = d u_b / d x_a
+  parallel::Span<const Vec3<Real>> accel{}; // a = grad^c p / rho, every particle
+  Real Gamma = Real(0);                     // (14); 0: plain (12)
+  Real dt = Real(0);                        // the time step of (14)
 };
 
-template <class Real, SphKernel K>
-struct ContinuityRateEvaluator {
+template <class Real, SphKernel K> struct ContinuityRateEvaluator {
   using RealType = Real;
   struct Accumulator {
     Real l1;
@@ -56,7 +54,8 @@ struct ContinuityRateEvaluator {
   }
   GCSPH_HD void pair(Accumulator& acc, Index, Index j, const Vec3<Real>& rij, Real r) const
   {
-    if (!acc.active) return;
+    if (!acc.active)
+      return;
     const Real invR = Real(1) / r;
     const Vec3<Real> e = rij * invR;
     const Real dw = kernel.dwdr(r);
@@ -85,4 +84,4 @@ void continuityRate(const parallel::Exec& exec, const K& kernel, const NV& nv, c
   runPairPass(exec, nv, range, ContinuityRateEvaluator<Real, K>{kernel, fields, in, drhodt});
 }
 
-}  // namespace gcsph::sph
+} // namespace gcsph::sph

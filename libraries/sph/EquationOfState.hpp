@@ -11,11 +11,10 @@
 
 namespace gcsph::sph {
 
-template <class Real>
-struct EquationOfState {
-  Real rho0 = Real(1000);  // reference density [kg/m^3]
-  Real cs = Real(10);      // numerical speed of sound [m/s]
-  Real gamma = Real(7);    // exponent
+template <class Real> struct EquationOfState {
+  Real rho0 = Real(1000); // reference density [kg/m^3]
+  Real cs = Real(10);     // numerical speed of sound [m/s]
+  Real gamma = Real(7);   // exponent
 
   GCSPH_HD Real pressure(Real rho) const { return rho0 * cs * cs / gamma * (std::pow(rho / rho0, gamma) - Real(1)); }
   // The inverse of pressure(). A pressure below -rho0 cs^2 / gamma (the tensile limit,
@@ -30,4 +29,4 @@ struct EquationOfState {
   GCSPH_HD Real densityPerPressure(Real rho) const { return std::pow(rho0 / rho, gamma - Real(1)) / (cs * cs); }
 };
 
-}  // namespace gcsph::sph
+} // namespace gcsph::sph

@@ -28,8 +28,7 @@ namespace {
 
 using particles::ParticleKind;
 
-template <class Real>
-struct VolumeKernel {
+template <class Real> struct VolumeKernel {
   parallel::Span<const Real> mass, rho;
   parallel::Span<Real> volume;
   GCSPH_HD void operator()(Index i) const { volume[i] = mass[i] / rho[i]; }
@@ -44,8 +43,7 @@ struct FluidFirstKey {
 // Commits the Jacobi sweep of the boundary conditions: p of wall, solid-surface and
 // symmetry particles from (25)/(27), u of symmetry particles from (27), rho from the
 // inverse of (4).
-template <class Real>
-struct ApplyBoundaryValues {
+template <class Real> struct ApplyBoundaryValues {
   parallel::Span<const ParticleKind> kind;
   parallel::Span<const Real> pNew;
   parallel::Span<const Vec3<Real>> uNew;
@@ -55,23 +53,23 @@ struct ApplyBoundaryValues {
   GCSPH_HD void operator()(Index i) const
   {
     const ParticleKind k = kind[i];
-    if (k == ParticleKind::fluid) return;
+    if (k == ParticleKind::fluid)
+      return;
     p[i] = pNew[i];
     rho[i] = eos.density(pNew[i]);
-    if (k == ParticleKind::symmetry) u[i] = uNew[i];
+    if (k == ParticleKind::symmetry)
+      u[i] = uNew[i];
   }
 };
 
-template <class Real>
-struct PressureAcceleration {
+template <class Real> struct PressureAcceleration {
   parallel::Span<const Vec3<Real>> gradP;
   parallel::Span<const Real> rho;
   parallel::Span<Vec3<Real>> accel;
   GCSPH_HD void operator()(Index i) const { accel[i] = gradP[i] / rho[i]; }
 };
 
-template <class Real>
-struct FluidSpeed {
+template <class Real> struct FluidSpeed {
   parallel::Span<const ParticleKind> kind;
   parallel::Span<const Vec3<Real>> u;
   GCSPH_HD Real operator()(Index i) const { return kind[i] == ParticleKind::fluid ? norm(u[i]) : Real(0); }
@@ -83,8 +81,7 @@ struct CountInt {
 };
 
 // Over the fluid range [0, nFluid) of the canonical order.
-template <class Real>
-struct KineticEnergy {
+template <class Real> struct KineticEnergy {
   parallel::Span<const Real> mass;
   parallel::Span<const Vec3<Real>> u;
   GCSPH_HD double operator()(Index i) const
@@ -92,20 +89,17 @@ struct KineticEnergy {
     return 0.5 * static_cast<double>(mass[i]) * static_cast<double>(norm2(u[i]));
   }
 };
-template <class Real>
-struct Speed {
+template <class Real> struct Speed {
   parallel::Span<const Vec3<Real>> u;
   GCSPH_HD double operator()(Index i) const { return static_cast<double>(norm(u[i])); }
 };
-template <class Real>
-struct DensityRatio {
+template <class Real> struct DensityRatio {
   parallel::Span<const Real> rho;
   double invRho0;
   GCSPH_HD double operator()(Index i) const { return static_cast<double>(rho[i]) * invRho0; }
 };
 // max(|rho/rho0 - 1| / limit, |u| / cs), +inf for NaN anywhere in the particle's state.
-template <class Real>
-struct Severity {
+template <class Real> struct Severity {
   parallel::Span<const Real> rho, p;
   parallel::Span<const Vec3<Real>> u, x;
   double invRho0, invLimit, invCs;
@@ -113,9 +107,10 @@ struct Severity {
   {
     const double d = std::fabs(static_cast<double>(rho[i]) * invRho0 - 1.0) * invLimit;
     const double s = static_cast<double>(norm(u[i])) * invCs;
-    const double sum = static_cast<double>(rho[i]) + static_cast<double>(p[i]) + static_cast<double>(u[i].x + u[i].y + u[i].z) +
-                       static_cast<double>(x[i].x + x[i].y + x[i].z);
-    if (!(sum == sum)) return std::numeric_limits<double>::infinity();
+    const double sum = static_cast<double>(rho[i]) + static_cast<double>(p[i]) +
+                       static_cast<double>(u[i].x + u[i].y + u[i].z) + static_cast<double>(x[i].x + x[i].y + x[i].z);
+    if (!(sum == sum))
+      return std::numeric_limits<double>::infinity();
     return d > s ? d : s;
   }
 };
@@ -130,7 +125,8 @@ void copyArray(const parallel::Exec& exec, parallel::DeviceArray<T>& dst, const 
 void checkSettings(const FluidSolverSettings& s)
 {
   const auto need = [](bool ok, const std::string& what) {
-    if (!ok) throw core::Error("fluid solver: " + what);
+    if (!ok)
+      throw core::Error("fluid solver: " + what);
   };
   need(s.delta0 > 0, "delta0 must be positive");
   need(s.support > 0, "support must be positive");
@@ -142,48 +138,50 @@ void checkSettings(const FluidSolverSettings& s)
   need(s.beta >= 0, "shifting/beta must not be negative");
   need(s.dt > 0 && std::isfinite(s.dt), "the time step must be positive");
   need(s.densityLimit > 0, "the density limit must be positive");
-  for (int a = 0; a < 3; ++a) need(s.upper[a] > s.lower[a], "the domain box must have min < max on every axis");
+  for (int a = 0; a < 3; ++a)
+    need(s.upper[a] > s.lower[a], "the domain box must have min < max on every axis");
 }
 
-template <class Real>
-PeriodicBox<Real> makeBox(const FluidSolverSettings& s)
+template <class Real> PeriodicBox<Real> makeBox(const FluidSolverSettings& s)
 {
   PeriodicBox<Real> box;
   box.lower = s.lower.cast<Real>();
   box.length = (s.upper - s.lower).cast<Real>();
-  for (int a = 0; a < 3; ++a) box.periodic[a] = s.periodic[static_cast<std::size_t>(a)];
+  for (int a = 0; a < 3; ++a)
+    box.periodic[a] = s.periodic[static_cast<std::size_t>(a)];
   return box;
 }
 
-}  // namespace
+} // namespace
 
 template <class Real>
 FluidSolver<Real>::FluidSolver(const parallel::Exec& exec, const FluidSolverSettings& settings, const Store& particles)
-    : exec_(exec),
-      settings_((checkSettings(settings), settings)),
-      store_(particles, exec.backend),
-      eos_{static_cast<Real>(settings.rho0), static_cast<Real>(settings.cs), static_cast<Real>(settings.gamma)},
+    : exec_(exec), settings_((checkSettings(settings), settings)),
+      store_(particles, exec.backend), eos_{static_cast<Real>(settings.rho0), static_cast<Real>(settings.cs),
+                                            static_cast<Real>(settings.gamma)},
       kernel_(static_cast<Real>(settings.support * settings.delta0) / QuinticKernel<Real>::kappa),
-      box_(makeBox<Real>(settings)),
-      search_(exec, box_, static_cast<Real>(settings.support * settings.delta0)),
+      box_(makeBox<Real>(settings)), search_(exec, box_, static_cast<Real>(settings.support * settings.delta0)),
       ws_(exec.backend)
 {
   const Index n = store_.size();
-  for (auto* a : {&volume_, &rho0_, &drhodt_, &pNew_}) *a = Array<Real>(exec_.backend, n);
-  for (auto* a : {&u0_, &dudt_, &lapU_, &gradP_, &accel_, &uNew_, &shift_}) *a = Array<Vec3<Real>>(exec_.backend, n);
+  for (auto* a : {&volume_, &rho0_, &drhodt_, &pNew_})
+    *a = Array<Real>(exec_.backend, n);
+  for (auto* a : {&u0_, &dudt_, &lapU_, &gradP_, &accel_, &uNew_, &shift_})
+    *a = Array<Vec3<Real>>(exec_.backend, n);
   gradU_ = Array<Mat3<Real>>(exec_.backend, n);
   b_ = Array<SymTensor3<Real>>(exec_.backend, n);
   bhat_ = Array<SymTensor3<Real>>(exec_.backend, n);
-  for (auto* a : {&flags_, &boundaryFellBack_, &intervened_}) *a = Array<std::int32_t>(exec_.backend, n);
+  for (auto* a : {&flags_, &boundaryFellBack_, &intervened_})
+    *a = Array<std::int32_t>(exec_.backend, n);
   permutation_ = Array<Index>(exec_.backend, n);
   keys_ = Array<std::uint32_t>(exec_.backend, n);
   const auto kinds = store_.kind().toHost();
-  for (const auto k : kinds) nFluid_ += k == ParticleKind::fluid ? 1 : 0;
+  for (const auto k : kinds)
+    nFluid_ += k == ParticleKind::fluid ? 1 : 0;
   partitionFluidFirst();
 }
 
-template <class Real>
-void FluidSolver<Real>::partitionFluidFirst()
+template <class Real> void FluidSolver<Real>::partitionFluidFirst()
 {
   const Index n = store_.size();
   parallel::parallelFor(exec_, n, FluidFirstKey{store_.kind().cview(), keys_.view()});
@@ -192,8 +190,7 @@ void FluidSolver<Real>::partitionFluidFirst()
   store_.reorder(exec_, permutation_);
 }
 
-template <class Real>
-void FluidSolver<Real>::evaluateRates(const CsrNeighbourView<Real>& nv)
+template <class Real> void FluidSolver<Real>::evaluateRates(const CsrNeighbourView<Real>& nv)
 {
   const Index n = store_.size();
   const ParticleRange all = ParticleRange::all(n);
@@ -201,9 +198,9 @@ void FluidSolver<Real>::evaluateRates(const CsrNeighbourView<Real>& nv)
   const auto c = store_.cview();
   parallel::parallelFor(exec_, n, VolumeKernel<Real>{c.mass, c.rho, volume_.view()});
   // Recomputed per stage: positions are those of the step, but V = m / rho changes.
-  fallbacks_ = computeCorrectionTensors<Real>(exec_, kernel_, nv, volume_.cview(), all,
-                                              {b_.view(), bhat_.view(), flags_.view()}, search_.workspace(),
-                                              settings_.correction);
+  fallbacks_ =
+      computeCorrectionTensors<Real>(exec_, kernel_, nv, volume_.cview(), all, {b_.view(), bhat_.view(), flags_.view()},
+                                     search_.workspace(), settings_.correction);
   const OperatorFields<Real> fields{volume_.cview(), b_.cview(), bhat_.cview()};
   correctedVectorGradient<Real>(exec_, kernel_, nv, fields, c.velocity, all, gradU_.view());
   correctedVectorLaplacian<Real>(exec_, kernel_, nv, fields, c.velocity, gradU_.cview(), all, lapU_.view());
@@ -230,8 +227,7 @@ void FluidSolver<Real>::evaluateRates(const CsrNeighbourView<Real>& nv)
   parallel::parallelFor(exec_, n, MomentumRate<Real>{c.kind, accel_.cview(), lapU_.cview(), nu, g, dudt_.view()});
 }
 
-template <class Real>
-void FluidSolver<Real>::step()
+template <class Real> void FluidSolver<Real>::step()
 {
   const Index n = store_.size();
   const Real dt = static_cast<Real>(settings_.dt);
@@ -261,8 +257,7 @@ void FluidSolver<Real>::step()
   if (settings_.beta > 0) {
     const Real uMax = parallel::reduceMax<Real>(exec_, n, FluidSpeed<Real>{c.kind, c.velocity}, ws_);
     const ShiftingInputs<Real> in{c.kind, c.normal, static_cast<Real>(settings_.support * settings_.delta0),
-                                  static_cast<Real>(settings_.delta0),
-                                  static_cast<Real>(settings_.beta) * uMax * dt};
+                                  static_cast<Real>(settings_.delta0), static_cast<Real>(settings_.beta) * uMax * dt};
     parallel::parallelFor(exec_, n, ShiftingDisplacement<Real, CsrNeighbourView<Real>>{nv, in, shift_.view()});
     parallel::parallelFor(exec_, n,
                           ShiftingApply<Real>{c.kind, shift_.cview(), gradU_.cview(), gradP_.cview(), eos_, v.position,
@@ -275,14 +270,14 @@ void FluidSolver<Real>::step()
   partitionFluidFirst();
 }
 
-template <class Real>
-std::optional<FluidSolverInstability> FluidSolver<Real>::checkStability()
+template <class Real> std::optional<FluidSolverInstability> FluidSolver<Real>::checkStability()
 {
   const auto c = store_.cview();
-  const Severity<Real> sev{c.rho, c.p, c.velocity, c.position, 1.0 / settings_.rho0, 1.0 / settings_.densityLimit,
-                           1.0 / settings_.cs};
+  const Severity<Real> sev{
+      c.rho, c.p, c.velocity, c.position, 1.0 / settings_.rho0, 1.0 / settings_.densityLimit, 1.0 / settings_.cs};
   const double worst = parallel::reduceMax<double>(exec_, nFluid_, sev, ws_);
-  if (worst <= 1.0) return std::nullopt;
+  if (worst <= 1.0)
+    return std::nullopt;
   // Find the worst particle on the host (rare: the run is about to stop).
   const Store host(store_, parallel::Backend::cpu);
   const auto h = host.cview();
@@ -316,8 +311,7 @@ std::optional<FluidSolverInstability> FluidSolver<Real>::checkStability()
   return r;
 }
 
-template <class Real>
-FluidSolverDiagnostics FluidSolver<Real>::diagnostics()
+template <class Real> FluidSolverDiagnostics FluidSolver<Real>::diagnostics()
 {
   const auto c = store_.cview();
   FluidSolverDiagnostics d;
@@ -336,4 +330,4 @@ FluidSolverDiagnostics FluidSolver<Real>::diagnostics()
 template class FluidSolver<float>;
 template class FluidSolver<double>;
 
-}  // namespace gcsph::sph
+} // namespace gcsph::sph

@@ -46,8 +46,7 @@
 
 namespace gcsph::sph {
 
-template <class Real>
-class FluidSolver {
+template <class Real> class FluidSolver {
 public:
   using Store = particles::ParticleStore<Real>;
 
@@ -85,8 +84,7 @@ private:
   PeriodicBox<Real> box_;
   NeighbourSearch<Real> search_;
   parallel::Workspace ws_;
-  template <class T>
-  using Array = parallel::DeviceArray<T>;
+  template <class T> using Array = parallel::DeviceArray<T>;
   Array<Index> permutation_;
   Array<std::uint32_t> keys_;
   Array<Real> volume_, rho0_, drhodt_, pNew_;
@@ -102,4 +100,4 @@ private:
 extern template class FluidSolver<float>;
 extern template class FluidSolver<double>;
 
-}  // namespace gcsph::sph
+} // namespace gcsph::sph

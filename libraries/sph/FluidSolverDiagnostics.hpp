@@ -7,22 +7,22 @@
 namespace gcsph::sph {
 
 struct FluidSolverDiagnostics {
-  double kineticEnergy = 0;   // sum over fluid of m |u|^2 / 2 [J]
-  double maxSpeed = 0;        // max |u| over fluid [m/s]
-  double minDensityRatio = 1; // min rho / rho0 over fluid
-  double maxDensityRatio = 1; // max rho / rho0 over fluid
-  Index fallbacksB = 0;       // B fallbacks of the last correction pass (10)
-  Index fallbacksBhat = 0;    // Bhat fallbacks of the last correction pass (11)
-  Index boundaryFallbacks = 0;  // boundary particles whose (25)/(27) denominator fell back, last stage
-  long long guardInterventions = 0;  // since the solver was made
+  double kineticEnergy = 0;         // sum over fluid of m |u|^2 / 2 [J]
+  double maxSpeed = 0;              // max |u| over fluid [m/s]
+  double minDensityRatio = 1;       // min rho / rho0 over fluid
+  double maxDensityRatio = 1;       // max rho / rho0 over fluid
+  Index fallbacksB = 0;             // B fallbacks of the last correction pass (10)
+  Index fallbacksBhat = 0;          // Bhat fallbacks of the last correction pass (11)
+  Index boundaryFallbacks = 0;      // boundary particles whose (25)/(27) denominator fell back, last stage
+  long long guardInterventions = 0; // since the solver was made
 };
 
 // A failed stability check: which particle, why, where.
 struct FluidSolverInstability {
-  std::string reason;     // "NaN", "density", "speed"
-  Index particle = -1;    // index in the store at the time of the check
-  double value = 0;       // the offending |rho/rho0 - 1| or |u|
+  std::string reason;  // "NaN", "density", "speed"
+  Index particle = -1; // index in the store at the time of the check
+  double value = 0;    // the offending |rho/rho0 - 1| or |u|
   double x = 0, y = 0, z = 0;
 };
 
-}  // namespace gcsph::sph
+} // namespace gcsph::sph

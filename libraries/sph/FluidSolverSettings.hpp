@@ -10,19 +10,19 @@ namespace gcsph::sph {
 
 struct FluidSolverSettings {
   // Particles and kernel.
-  double delta0 = 0;        // lattice spacing [m] (system/particleDict)
-  double support = 3;       // R / delta0 (system/sphSchemes support); quintic: h = R / 3
+  double delta0 = 0;  // lattice spacing [m] (system/particleDict)
+  double support = 3; // R / delta0 (system/sphSchemes support); quintic: h = R / 3
   CorrectionSettings correction{};
   // Fluid (constant/transportProperties).
-  double rho0 = 1000;       // [kg/m^3]
-  double nu = 0;            // [m^2/s]
-  double cs = 10;           // [m/s]
-  double gamma = 7;         // (4)
-  Vec3d gFluid{};           // body force on the fluid [m/s^2], 0 in every case of the paper
+  double rho0 = 1000; // [kg/m^3]
+  double nu = 0;      // [m^2/s]
+  double cs = 10;     // [m/s]
+  double gamma = 7;   // (4)
+  Vec3d gFluid{};     // body force on the fluid [m/s^2], 0 in every case of the paper
   // Scheme (system/sphSchemes).
-  double Gamma = 1;         // mass correction (14); 0: off
-  double beta = 0.01;       // shifting (17); 0: off
-  double dt = 0;            // time step (24), fixed
+  double Gamma = 1;   // mass correction (14); 0: off
+  double beta = 0.01; // shifting (17); 0: off
+  double dt = 0;      // time step (24), fixed
   // Domain box: walls on the non-periodic axes (the guard), minimum image on periodic ones.
   Vec3d lower{}, upper{};
   std::array<bool, 3> periodic{false, false, false};
@@ -30,4 +30,4 @@ struct FluidSolverSettings {
   double densityLimit = 0.1;
 };
 
-}  // namespace gcsph::sph
+} // namespace gcsph::sph

@@ -16,10 +16,9 @@
 
 namespace gcsph::sph {
 
-template <class Real>
-struct FluidStepGuard {
+template <class Real> struct FluidStepGuard {
   parallel::Span<const particles::ParticleKind> kind;
-  PeriodicBox<Real> box;  // non-periodic axes are walls (or symmetry planes) on both faces
+  PeriodicBox<Real> box; // non-periodic axes are walls (or symmetry planes) on both faces
   Real inset;
   parallel::Span<Vec3<Real>> position;
   parallel::Span<Vec3<Real>> velocity;
@@ -32,7 +31,8 @@ struct FluidStepGuard {
       Vec3<Real> x = box.wrap(position[i]);
       Vec3<Real> u = velocity[i];
       for (int a = 0; a < 3; ++a) {
-        if (box.periodic[a]) continue;
+        if (box.periodic[a])
+          continue;
         const Real lo = box.lower[a];
         const Real hi = box.lower[a] + box.length[a];
         if (x[a] <= lo) {
@@ -52,4 +52,4 @@ struct FluidStepGuard {
   }
 };
 
-}  // namespace gcsph::sph
+} // namespace gcsph::sph

@@ -13,13 +13,12 @@
 
 namespace gcsph::sph {
 
-template <class Real>
-struct MomentumRate {
+template <class Real> struct MomentumRate {
   parallel::Span<const particles::ParticleKind> kind;
-  parallel::Span<const Vec3<Real>> accel;    // grad^c p / rho
-  parallel::Span<const Vec3<Real>> lapU;     // lap^c u
-  Real nu;                                   // kinematic viscosity [m^2/s]
-  Vec3<Real> gFluid;                         // body force on the fluid [m/s^2]
+  parallel::Span<const Vec3<Real>> accel; // grad^c p / rho
+  parallel::Span<const Vec3<Real>> lapU;  // lap^c u
+  Real nu;                                // kinematic viscosity [m^2/s]
+  Vec3<Real> gFluid;                      // body force on the fluid [m/s^2]
   parallel::Span<Vec3<Real>> dudt;
 
   GCSPH_HD void operator()(Index i) const
@@ -28,4 +27,4 @@ struct MomentumRate {
   }
 };
 
-}  // namespace gcsph::sph
+} // namespace gcsph::sph

@@ -18,21 +18,18 @@
 namespace gcsph::sph {
 
 // The state of the fluid at the start of the step, f^n.
-template <class Real>
-struct StepStartState {
+template <class Real> struct StepStartState {
   parallel::Span<const Vec3<Real>> u;
   parallel::Span<const Real> rho;
 };
 
-template <class Real>
-struct FluidRates {
+template <class Real> struct FluidRates {
   parallel::Span<const Vec3<Real>> dudt;
   parallel::Span<const Real> drhodt;
 };
 
 // (20): u = u^n + dt du/dt, rho = rho^n + dt drho/dt, p = p(rho).
-template <class Real>
-struct PredictorStage {
+template <class Real> struct PredictorStage {
   parallel::Span<const particles::ParticleKind> kind;
   StepStartState<Real> start;
   FluidRates<Real> rates;
@@ -43,7 +40,8 @@ struct PredictorStage {
 
   GCSPH_HD void operator()(Index i) const
   {
-    if (kind[i] != particles::ParticleKind::fluid) return;
+    if (kind[i] != particles::ParticleKind::fluid)
+      return;
     u[i] = start.u[i] + dt * rates.dudt[i];
     rho[i] = start.rho[i] + dt * rates.drhodt[i];
     p[i] = eos.pressure(rho[i]);
@@ -52,8 +50,7 @@ struct PredictorStage {
 
 // (21)-(22): with the store holding f* and rates = F(f*):
 // f^{n+1} = (f* + f^n + dt F(f*)) / 2, p = p(rho).
-template <class Real>
-struct CorrectorStage {
+template <class Real> struct CorrectorStage {
   parallel::Span<const particles::ParticleKind> kind;
   StepStartState<Real> start;
   FluidRates<Real> rates;
@@ -64,7 +61,8 @@ struct CorrectorStage {
 
   GCSPH_HD void operator()(Index i) const
   {
-    if (kind[i] != particles::ParticleKind::fluid) return;
+    if (kind[i] != particles::ParticleKind::fluid)
+      return;
     u[i] = Real(0.5) * (u[i] + start.u[i] + dt * rates.dudt[i]);
     rho[i] = Real(0.5) * (rho[i] + start.rho[i] + dt * rates.drhodt[i]);
     p[i] = eos.pressure(rho[i]);
@@ -72,8 +70,7 @@ struct CorrectorStage {
 };
 
 // (23): r^{n+1} = r^n + dt u^{n+1}.
-template <class Real>
-struct PositionUpdate {
+template <class Real> struct PositionUpdate {
   parallel::Span<const particles::ParticleKind> kind;
   parallel::Span<const Vec3<Real>> u;
   Real dt;
@@ -81,8 +78,9 @@ struct PositionUpdate {
 
   GCSPH_HD void operator()(Index i) const
   {
-    if (kind[i] == particles::ParticleKind::fluid) position[i] += dt * u[i];
+    if (kind[i] == particles::ParticleKind::fluid)
+      position[i] += dt * u[i];
   }
 };
 
-}  // namespace gcsph::sph
+} // namespace gcsph::sph

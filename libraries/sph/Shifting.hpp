@@ -14,7 +14,10 @@
 // particles) from the current positions only, ShiftingApply moves and corrects. The
 // neighbour view may be a list built a little earlier (before the position update of the
 // step): pairs are re-tested against R here, and pairs that came within R since the build
-// are missed (they carry the smallest weights, (rbar/R)^2).
+// are missed (they carry the smallest weights, (rbar/R)^2). Because (17) is not weighted by
+// the kernel, its sum jumps where a neighbour crosses R: pairs within a relative 1e-6 of R
+// are left out, so that a lattice with sites exactly at R (r = 3 delta0 on the lattice)
+// gives a symmetric sum whatever the round-off of each pair's r^2.
 #include "parallel/Exec.hpp"
 #include "parallel/ParallelFor.hpp"
 #include "parallel/Span.hpp"
@@ -25,17 +28,15 @@
 
 namespace gcsph::sph {
 
-template <class Real>
-struct ShiftingInputs {
+template <class Real> struct ShiftingInputs {
   parallel::Span<const particles::ParticleKind> kind{};
   parallel::Span<const Vec3<Real>> normal{};
   Real supportRadius = Real(0);
-  Real nearDistance = Real(0);  // plane distance below which a boundary counts as near
-  Real factor = Real(0);        // beta |u|_max dt
+  Real nearDistance = Real(0); // plane distance below which a boundary counts as near
+  Real factor = Real(0);       // beta |u|_max dt
 };
 
-template <class Real, class NV>
-struct ShiftingDisplacement {
+template <class Real, class NV> struct ShiftingDisplacement {
   NV nv;
   ShiftingInputs<Real> in;
   parallel::Span<Vec3<Real>> shift;
@@ -46,12 +47,14 @@ struct ShiftingDisplacement {
       shift[i] = Vec3<Real>{};
       return;
     }
-    const Real r2max = in.supportRadius * in.supportRadius;
+    const Real rmax = in.supportRadius * (Real(1) - Real(1e-6));
+    const Real r2max = rmax * rmax;
     Real sumR = Real(0);
     Index count = 0;
-    Vec3<Real> s{};  // sum_j e_ij / r^2
+    Vec3<Real> s{}; // sum_j e_ij / r^2
     nv.forEachNeighbour(i, [&](Index, const Vec3<Real>& rij, Real r2) {
-      if (!(r2 > Real(0) && r2 < r2max)) return;
+      if (!(r2 > Real(0) && r2 < r2max))
+        return;
       const Real r = std::sqrt(r2);
       sumR += r;
       ++count;
@@ -65,21 +68,23 @@ struct ShiftingDisplacement {
     Vec3<Real> d = (in.factor * rbar * rbar) * s;
     // Remove the component into each near boundary (its normal points into the fluid).
     nv.forEachNeighbour(i, [&](Index j, const Vec3<Real>& rij, Real r2) {
-      if (!(r2 < r2max) || in.kind[j] == particles::ParticleKind::fluid) return;
+      if (!(r2 < r2max) || in.kind[j] == particles::ParticleKind::fluid)
+        return;
       const Vec3<Real> n = in.normal[j];
-      if (!(dot(rij, n) < in.nearDistance)) return;
+      if (!(dot(rij, n) < in.nearDistance))
+        return;
       const Real dn = dot(d, n);
-      if (dn < Real(0)) d -= dn * n;
+      if (dn < Real(0))
+        d -= dn * n;
     });
     shift[i] = d;
   }
 };
 
-template <class Real>
-struct ShiftingApply {
+template <class Real> struct ShiftingApply {
   parallel::Span<const particles::ParticleKind> kind;
   parallel::Span<const Vec3<Real>> shift;
-  parallel::Span<const Mat3<Real>> gradU;  // (grad u)_ab = d u_b / d x_a
+  parallel::Span<const Mat3<Real>> gradU; // (grad u)_ab = d u_b / d x_a
   parallel::Span<const Vec3<Real>> gradP;
   EquationOfState<Real> eos;
   parallel::Span<Vec3<Real>> position;
@@ -89,14 +94,15 @@ struct ShiftingApply {
 
   GCSPH_HD void operator()(Index i) const
   {
-    if (kind[i] != particles::ParticleKind::fluid) return;
+    if (kind[i] != particles::ParticleKind::fluid)
+      return;
     const Vec3<Real> d = shift[i];
     position[i] += d;
-    velocity[i] += transposeTimes(gradU[i], d);               // (18) for u
-    const Real dp = dot(gradP[i], d);                          // (18) for p
-    rho[i] += eos.densityPerPressure(rho[i]) * dp;             // (19)
+    velocity[i] += transposeTimes(gradU[i], d);    // (18) for u
+    const Real dp = dot(gradP[i], d);              // (18) for p
+    rho[i] += eos.densityPerPressure(rho[i]) * dp; // (19)
     p[i] = eos.pressure(rho[i]);
   }
 };
 
-}  // namespace gcsph::sph
+} // namespace gcsph::sph

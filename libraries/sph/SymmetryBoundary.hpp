@@ -22,29 +22,26 @@
 
 namespace gcsph::sph {
 
-template <class Real>
-struct SymmetryBoundaryInputs {
+template <class Real> struct SymmetryBoundaryInputs {
   parallel::Span<const particles::ParticleKind> kind{};
   parallel::Span<const Vec3<Real>> normal{};
   parallel::Span<const Real> p{};
   parallel::Span<const Vec3<Real>> u{};
 };
 
-template <class Real>
-struct SymmetryBoundaryOutput {
-  parallel::Span<Real> p{};              // written for symmetry particles
-  parallel::Span<Vec3<Real>> u{};        // written for symmetry particles
+template <class Real> struct SymmetryBoundaryOutput {
+  parallel::Span<Real> p{};       // written for symmetry particles
+  parallel::Span<Vec3<Real>> u{}; // written for symmetry particles
   parallel::Span<std::int32_t> fellBack{};
 };
 
-template <class Real, SphKernel K>
-struct SymmetryBoundaryEvaluator {
+template <class Real, SphKernel K> struct SymmetryBoundaryEvaluator {
   using RealType = Real;
   struct Accumulator {
-    Vec3<Real> sV;   // sum_j V_j grad W_ij
-    Vec3<Real> sP;   // sum_j V_j p_j grad W_ij
-    Mat3<Real> sU;   // sum_j V_j grad W_ij (x) u_j
-    Real scale;      // sum_j V_j |grad W_ij|
+    Vec3<Real> sV; // sum_j V_j grad W_ij
+    Vec3<Real> sP; // sum_j V_j p_j grad W_ij
+    Mat3<Real> sU; // sum_j V_j grad W_ij (x) u_j
+    Real scale;    // sum_j V_j |grad W_ij|
     bool active;
   };
 
@@ -59,7 +56,8 @@ struct SymmetryBoundaryEvaluator {
   }
   GCSPH_HD void pair(Accumulator& acc, Index, Index j, const Vec3<Real>& rij, Real r) const
   {
-    if (!acc.active) return;
+    if (!acc.active)
+      return;
     const Real dw = kernel.dwdr(r);
     const Real vj = fields.volumes[j];
     const Vec3<Real> g = (vj * dw / r) * rij;
@@ -70,7 +68,8 @@ struct SymmetryBoundaryEvaluator {
   }
   GCSPH_HD void finish(Index i, const Accumulator& acc) const
   {
-    if (!acc.active) return;
+    if (!acc.active)
+      return;
     const Vec3<Real> n = in.normal[i];
     const Vec3<Real> bn = fields.b[i] * n;
     const Real den = dot(bn, acc.sV);
@@ -82,7 +81,7 @@ struct SymmetryBoundaryEvaluator {
     }
     const Real invDen = Real(1) / den;
     out.p[i] = dot(bn, acc.sP) * invDen;
-    const Vec3<Real> u = transposeTimes(acc.sU, bn) * invDen;  // u_b = sum_a (B n)_a sU_ab / den
+    const Vec3<Real> u = transposeTimes(acc.sU, bn) * invDen; // u_b = sum_a (B n)_a sU_ab / den
     out.u[i] = u - dot(u, n) * n;
     out.fellBack[i] = 0;
   }
@@ -97,4 +96,4 @@ void symmetryBoundary(const parallel::Exec& exec, const K& kernel, const NV& nv,
   runPairPass(exec, nv, range, SymmetryBoundaryEvaluator<Real, K>{kernel, fields, in, out});
 }
 
-}  // namespace gcsph::sph
+} // namespace gcsph::sph

@@ -22,35 +22,31 @@
 
 namespace gcsph::sph {
 
-template <class Real>
-struct WallPressureInputs {
+template <class Real> struct WallPressureInputs {
   parallel::Span<const particles::ParticleKind> kind{};
-  parallel::Span<const Vec3<Real>> normal{};  // unit, into the fluid
+  parallel::Span<const Vec3<Real>> normal{}; // unit, into the fluid
   parallel::Span<const Real> rho{};
   parallel::Span<const Real> p{};
-  parallel::Span<const Vec3<Real>> lapU{};       // lap^c u of the boundary particle
-  parallel::Span<const Vec3<Real>> wallAccel{};  // (du/dt)_i; empty: 0
+  parallel::Span<const Vec3<Real>> lapU{};      // lap^c u of the boundary particle
+  parallel::Span<const Vec3<Real>> wallAccel{}; // (du/dt)_i; empty: 0
   Real nu = Real(0);
   Vec3<Real> gFluid{};
 };
 
-template <class Real>
-struct WallPressureOutput {
-  parallel::Span<Real> p{};                    // written for wall and solid-surface particles
-  parallel::Span<std::int32_t> fellBack{};     // 1 where the denominator fell back, else 0
+template <class Real> struct WallPressureOutput {
+  parallel::Span<Real> p{};                // written for wall and solid-surface particles
+  parallel::Span<std::int32_t> fellBack{}; // 1 where the denominator fell back, else 0
 };
 
 // Relative size below which the denominator of (25) is taken as degenerate.
-template <class Real>
-inline constexpr Real wallPressureMinDenominatorRatio = Real(1e-3);
+template <class Real> inline constexpr Real wallPressureMinDenominatorRatio = Real(1e-3);
 
-template <class Real, SphKernel K>
-struct WallPressureEvaluator {
+template <class Real, SphKernel K> struct WallPressureEvaluator {
   using RealType = Real;
   struct Accumulator {
-    Vec3<Real> num;   // sum_j V_j p_j / rho_j grad W_ij
-    Vec3<Real> den;   // sum_j V_j / rho_j grad W_ij
-    Real scale;       // sum_j V_j / rho_j |grad W_ij|
+    Vec3<Real> num; // sum_j V_j p_j / rho_j grad W_ij
+    Vec3<Real> den; // sum_j V_j / rho_j grad W_ij
+    Real scale;     // sum_j V_j / rho_j |grad W_ij|
     bool active;
   };
 
@@ -66,19 +62,21 @@ struct WallPressureEvaluator {
   GCSPH_HD Accumulator begin(Index i) const { return Accumulator{{}, {}, Real(0), handles(in.kind[i])}; }
   GCSPH_HD void pair(Accumulator& acc, Index, Index j, const Vec3<Real>& rij, Real r) const
   {
-    if (!acc.active) return;
+    if (!acc.active)
+      return;
     const Real dw = kernel.dwdr(r);
     const Real w = fields.volumes[j] / in.rho[j];
     const Vec3<Real> gradW = (dw / r) * rij;
     acc.num += (w * in.p[j]) * gradW;
     acc.den += w * gradW;
-    acc.scale -= w * dw;  // dw <= 0
+    acc.scale -= w * dw; // dw <= 0
   }
   GCSPH_HD void finish(Index i, const Accumulator& acc) const
   {
-    if (!acc.active) return;
+    if (!acc.active)
+      return;
     const Vec3<Real> n = in.normal[i];
-    const Vec3<Real> bn = fields.b[i] * n;  // n . B x = (B n) . x, B symmetric
+    const Vec3<Real> bn = fields.b[i] * n; // n . B x = (B n) . x, B symmetric
     const Real den = dot(bn, acc.den);
     if (!(den > wallPressureMinDenominatorRatio<Real> * acc.scale)) {
       out.p[i] = in.p[i];
@@ -86,7 +84,8 @@ struct WallPressureEvaluator {
       return;
     }
     Real rhs = dot(bn, acc.num) - in.nu * dot(n, in.lapU[i]) - dot(n, in.gFluid);
-    if (in.wallAccel.size() > 0) rhs += dot(n, in.wallAccel[i]);
+    if (in.wallAccel.size() > 0)
+      rhs += dot(n, in.wallAccel[i]);
     out.p[i] = rhs / den;
     out.fellBack[i] = 0;
   }
@@ -100,4 +99,4 @@ void wallPressure(const parallel::Exec& exec, const K& kernel, const NV& nv, con
   runPairPass(exec, nv, range, WallPressureEvaluator<Real, K>{kernel, fields, in, out});
 }
 
-}  // namespace gcsph::sph
+} // namespace gcsph::sph

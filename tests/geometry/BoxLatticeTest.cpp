@@ -110,9 +110,11 @@ TEST(BoxLattice, NormalsKindsAndVelocitiesAtEdges)
   EXPECT_EQ(b.velocity[p], (Vec3d{1, 0, 0}));
   EXPECT_EQ(b.normal[p], (Vec3d{0, -1, 0}));
   EXPECT_EQ(b.area[p], 0.0);
-  // Lid corner with a fixed wall: noSlip wins, diagonal normal.
+  // Lid corner with a fixed wall: the lid's velocity, diagonal normal.
   p = find({0.0, 1.0, 0.05});
-  EXPECT_EQ(b.velocity[p], (Vec3d{}));
+  EXPECT_EQ(b.velocity[p], (Vec3d{1, 0, 0}));
+  // The fixed wall just below the lid stays at rest.
+  EXPECT_EQ(b.velocity[find({0.0, 0.95, 0.05})], (Vec3d{}));
   EXPECT_NEAR(b.normal[p].x, std::sqrt(0.5), 1e-14);
   EXPECT_NEAR(b.normal[p].y, -std::sqrt(0.5), 1e-14);
   // Symmetry face interior.
@@ -123,6 +125,15 @@ TEST(BoxLattice, NormalsKindsAndVelocitiesAtEdges)
   p = find({0.0, 0.0, 0.0});
   EXPECT_EQ(b.kind[p], BoundarySiteKind::wall);
   EXPECT_NEAR(b.normal[p].z, 0.0, 1e-14);
+}
+
+TEST(BoxLattice, MovingWallsOfDifferentVelocitiesMeetAtRest)
+{
+  BoxDomain dom = cavity();
+  dom.faces[1] = {FaceCondition::movingWall, Vec3d{0, 1, 0}};
+  const BoundaryLayer b = boundaryLayer(dom, 0.1);
+  for (std::size_t p = 0; p < b.position.size(); ++p)
+    if (norm(b.position[p] - Vec3d{1.0, 1.0, 0.05}) < 1e-12) EXPECT_EQ(b.velocity[p], (Vec3d{}));
 }
 
 TEST(BoxLattice, PeriodicAxisHasNoLayer)

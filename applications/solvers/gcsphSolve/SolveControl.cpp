@@ -27,13 +27,12 @@ Vec3d vec(const std::array<double, 3>& a)
 void positive(const core::Dictionary& d, const char* key, double v, bool allowZero = false)
 {
   if (!(allowZero ? v >= 0 : v > 0) || !std::isfinite(v))
-    throw core::FatalIOError(d.findEntry(key) ? d.findEntry(key)->where : d.where(),
-                             std::string(key) + " must be " + (allowZero ? "non-negative" : "positive") + ", got " +
-                                 std::to_string(v),
-                             key);
+    throw core::FatalIOError(
+        d.findEntry(key) ? d.findEntry(key)->where : d.where(),
+        std::string(key) + " must be " + (allowZero ? "non-negative" : "positive") + ", got " + std::to_string(v), key);
 }
 
-}  // namespace
+} // namespace
 
 SolveControl readSolveControl(const CaseDictionaries& d)
 {
@@ -63,11 +62,13 @@ SolveControl readSolveControl(const CaseDictionaries& d)
   positive(cd, "writeInterval", c.writeInterval);
   if (c.writeControl == WriteControl::timeStep && c.writeInterval != std::floor(c.writeInterval))
     throw core::FatalIOError(cd.findEntry("writeInterval")->where,
-                             "writeInterval must be a whole number of steps with writeControl timeStep", "writeInterval");
+                             "writeInterval must be a whole number of steps with writeControl timeStep",
+                             "writeInterval");
   c.writeFormat = core::parseWriteFormat(cd.getEnumOrDefault("writeFormat", {"ascii", "binary"}, "ascii"));
   c.timePrecision = cd.getOrDefault<int>("timePrecision", 6);
   if (c.timePrecision < 1 || c.timePrecision > 17)
-    throw core::FatalIOError(cd.findEntry("timePrecision")->where, "timePrecision must lie in [1, 17]", "timePrecision");
+    throw core::FatalIOError(cd.findEntry("timePrecision")->where, "timePrecision must lie in [1, 17]",
+                             "timePrecision");
   c.doublePrecision = cd.getEnumOrDefault("precision", {"float", "double"}, "double") == "double";
   c.backend = cd.getEnumOrDefault("backend", {"cpu", "cuda", "auto"}, "auto");
   cd.getOrDefault<bool>("writeVTK", false);
@@ -88,10 +89,12 @@ SolveControl readSolveControl(const CaseDictionaries& d)
                                key);
   c.fluid.Gamma = s.found("massCorrection") ? s.subDict("massCorrection").getOrDefault<double>("Gamma", 1.0)
                                             : s.getOrDefault<double>("massCorrection/Gamma", 1.0);
-  if (s.found("massCorrection")) s.subDict("massCorrection").checkKeys({"Gamma"});
+  if (s.found("massCorrection"))
+    s.subDict("massCorrection").checkKeys({"Gamma"});
   c.fluid.beta = s.found("shifting") ? s.subDict("shifting").getOrDefault<double>("beta", 0.01)
                                      : s.getOrDefault<double>("shifting/beta", 0.01);
-  if (s.found("shifting")) s.subDict("shifting").checkKeys({"beta"});
+  if (s.found("shifting"))
+    s.subDict("shifting").checkKeys({"beta"});
   const double courant = s.getOrDefault<double>("courantFactor", 0.1);
   c.fluid.correction.minEigenRatioB = s.getOrDefault<double>("minEigenRatioB", 1e-3);
   c.fluid.correction.minPivotRatioBhat = s.getOrDefault<double>("minPivotRatioBhat", 1e-5);
@@ -113,7 +116,8 @@ SolveControl readSolveControl(const CaseDictionaries& d)
   positive(d.particleDict, "delta0", c.fluid.delta0);
   c.fluid.lower = c.domain.min;
   c.fluid.upper = c.domain.max;
-  for (int a = 0; a < 3; ++a) c.fluid.periodic[static_cast<std::size_t>(a)] = c.domain.periodic(a);
+  for (int a = 0; a < 3; ++a)
+    c.fluid.periodic[static_cast<std::size_t>(a)] = c.domain.periodic(a);
 
   if (c.autoDeltaT) {
     const double umax = s.get<double>("expectedMaxSpeed");
@@ -130,4 +134,4 @@ SolveControl readSolveControl(const CaseDictionaries& d)
   return c;
 }
 
-}  // namespace gcsph::solve
+} // namespace gcsph::solve

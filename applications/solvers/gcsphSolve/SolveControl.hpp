@@ -58,4 +58,4 @@ struct CaseDictionaries {
 // the file, line and keyword).
 SolveControl readSolveControl(const CaseDictionaries& d);
 
-}  // namespace gcsph::solve
+} // namespace gcsph::solve

@@ -16,7 +16,6 @@
 // in the store only, in the order the clouds are written; binary output is exact, ascii
 // output is exact to the digits FieldIO writes).
 #include "SolveControl.hpp"
-
 #include "core/Banner.hpp"
 #include "core/CaseDirectory.hpp"
 #include "core/CommandLine.hpp"
@@ -50,12 +49,10 @@ extern "C" void requestStop(int)
   stopRequested = 1;
 }
 
-template <class Real>
-using Store = particles::ParticleStore<Real>;
+template <class Real> using Store = particles::ParticleStore<Real>;
 
 // Fluid cloud then boundary cloud in one host store (the order FluidSolver keeps).
-template <class Real>
-Store<Real> readParticles(const std::filesystem::path& timeDir)
+template <class Real> Store<Real> readParticles(const std::filesystem::path& timeDir)
 {
   const auto fluid = particles::readCloud<Real>(timeDir, "fluid", particles::CloudLayout::fluid);
   const auto boundary = particles::readCloud<Real>(timeDir, "boundary", particles::CloudLayout::boundary);
@@ -88,8 +85,7 @@ Store<Real> readParticles(const std::filesystem::path& timeDir)
 }
 
 // Particles [begin, end) of a host store.
-template <class Real>
-Store<Real> slice(const Store<Real>& all, Index begin, Index end)
+template <class Real> Store<Real> slice(const Store<Real>& all, Index begin, Index end)
 {
   Store<Real> s(parallel::Backend::cpu, end - begin);
   auto o = s.view();
@@ -116,15 +112,11 @@ std::string num(double v, int digits = 6)
   return buf;
 }
 
-template <class Real>
-class Run {
+template <class Real> class Run {
 public:
   Run(const core::CaseDirectory& caseDir, const solve::SolveControl& control, const parallel::Exec& exec,
       const core::CaseDirectory::Time& start, core::Log& log)
-      : caseDir_(caseDir),
-        control_(control),
-        log_(log),
-        start_(start),
+      : caseDir_(caseDir), control_(control), log_(log), start_(start),
         solver_(exec, control.fluid, readParticles<Real>(caseDir.timePath(start.name)))
   {
     const std::filesystem::path dir = caseDir.root() / "postProcessing" / "diagnostics" / start.name;
@@ -134,7 +126,8 @@ public:
     out << "# gcsphSolve diagnostics (NUMERICS.md, Diagnostics), one row per write\n"
            "# time kineticEnergy maxU minRho/rho0 maxRho/rho0 fallbacksB fallbacksBhat boundaryFallbacks "
            "guardInterventions\n";
-    if (!out) throw core::Error("cannot write " + diagnosticsFile_.string());
+    if (!out)
+      throw core::Error("cannot write " + diagnosticsFile_.string());
   }
 
   int loop()
@@ -149,9 +142,8 @@ public:
     log_.info("Time step " + num(dt, 8) + " s, " + std::to_string(nSteps) + " steps to endTime " +
               num(control_.endTime) + ", " + std::to_string(solver_.store().size()) + " particles (" +
               std::to_string(solver_.fluidCount()) + " fluid)");
-    const long long stepsPerWrite = control_.writeControl == solve::WriteControl::timeStep
-                                        ? static_cast<long long>(control_.writeInterval)
-                                        : 0;
+    const long long stepsPerWrite =
+        control_.writeControl == solve::WriteControl::timeStep ? static_cast<long long>(control_.writeInterval) : 0;
     double nextWrite = start_.value + control_.writeInterval;
     const auto wallStart = std::chrono::steady_clock::now();
     auto lastReport = wallStart;
@@ -177,17 +169,19 @@ public:
         write = write || step % stepsPerWrite == 0;
       else if (t >= nextWrite - 1e-6 * dt) {
         write = true;
-        while (nextWrite <= t + 1e-6 * dt) nextWrite += control_.writeInterval;
+        while (nextWrite <= t + 1e-6 * dt)
+          nextWrite += control_.writeInterval;
       }
       const bool stop = stopRequested != 0;
-      if (write || stop) writeTime(t);
+      if (write || stop)
+        writeTime(t);
       const auto now = std::chrono::steady_clock::now();
       if (write || stop || now - lastReport > std::chrono::seconds(5)) {
         lastReport = now;
         const double elapsed = std::chrono::duration<double>(now - wallStart).count();
         const double eta = elapsed / static_cast<double>(step) * static_cast<double>(nSteps - step);
-        const double rate = static_cast<double>(solver_.store().size()) * static_cast<double>(step) /
-                            (elapsed > 0 ? elapsed : 1e-300);
+        const double rate =
+            static_cast<double>(solver_.store().size()) * static_cast<double>(step) / (elapsed > 0 ? elapsed : 1e-300);
         log_.info("Step " + std::to_string(step) + "/" + std::to_string(nSteps) + "  time " + num(t) + "  dt " +
                   num(dt) + "  ETA " + num(eta, 3) + " s  " + num(rate, 3) + " particle-steps/s");
       }
@@ -217,12 +211,12 @@ private:
     out << name << ' ' << num(d.kineticEnergy, 10) << ' ' << num(d.maxSpeed, 10) << ' ' << num(d.minDensityRatio, 10)
         << ' ' << num(d.maxDensityRatio, 10) << ' ' << d.fallbacksB << ' ' << d.fallbacksBhat << ' '
         << d.boundaryFallbacks << ' ' << d.guardInterventions << '\n';
-    if (!out) throw core::Error("cannot append to " + diagnosticsFile_.string());
+    if (!out)
+      throw core::Error("cannot append to " + diagnosticsFile_.string());
     log_.info("Wrote time " + name + ": kinetic energy " + num(d.kineticEnergy) + " J, max |u| " + num(d.maxSpeed) +
-              " m/s, rho/rho0 in [" + num(d.minDensityRatio, 8) + ", " + num(d.maxDensityRatio, 8) +
-              "], fallbacks B " + std::to_string(d.fallbacksB) + " Bhat " + std::to_string(d.fallbacksBhat) +
-              " boundary " + std::to_string(d.boundaryFallbacks) + ", guard interventions " +
-              std::to_string(d.guardInterventions));
+              " m/s, rho/rho0 in [" + num(d.minDensityRatio, 8) + ", " + num(d.maxDensityRatio, 8) + "], fallbacks B " +
+              std::to_string(d.fallbacksB) + " Bhat " + std::to_string(d.fallbacksBhat) + " boundary " +
+              std::to_string(d.boundaryFallbacks) + ", guard interventions " + std::to_string(d.guardInterventions));
   }
 
   const core::CaseDirectory& caseDir_;
@@ -242,7 +236,8 @@ int run(int argc, char* argv[])
                        "Gradient-corrected weakly compressible SPH: advances the particles of the case from the start "
                        "time of system/controlDict to endTime and writes time folders.",
                        common);
-  if (auto rc = cl.parseOrExit(argc, argv)) return *rc;
+  if (auto rc = cl.parseOrExit(argc, argv))
+    return *rc;
 
   const core::CaseDirectory caseDir(cl.casePath());
   const solve::CaseDictionaries dicts = solve::CaseDictionaries::read(caseDir);
@@ -281,7 +276,7 @@ int run(int argc, char* argv[])
   return rc;
 }
 
-}  // namespace
+} // namespace
 
 int main(int argc, char* argv[])
 {

@@ -1,0 +1,4 @@
+# Command-line tests of the applications (gcsphSolve).
+add_test(NAME gcsphSolve.commandLine
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gcsphSolveTest.sh ${CMAKE_BINARY_DIR}/bin ${GCSPH_SOURCE_ROOT})
+set_tests_properties(gcsphSolve.commandLine PROPERTIES LABELS "unit;applications" TIMEOUT 120)

@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# gcsphSolve through its command line on the cavity at delta0 = 0.05 (20 x 20 x 2):
+# -help, a short run (time folders, clouds, diagnostics, settings in the log), the
+# restart (endTime T in one go against T/2 then startFrom latestTime to T: the files must
+# be equal byte for byte), SIGTERM (the step finishes, the time is written, exit 0), an
+# instability (clear message, exit 1, last good time kept) and bad input.
+# Usage: gcsphSolveTest.sh <bin dir> <source dir>
+set -u
+bin=$1; src=$2
+solve="$bin/gcsphSolve"; fill="$bin/gcsphFillFluid"
+work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
+fails=0
+check() { # description, condition result
+    if [ "$2" -eq 0 ]; then echo "ok   $1"; else echo "FAIL $1"; fails=$((fails+1)); fi
+}
+setKey() { # file key value
+    if grep -q "^$2 " "$1"; then sed -i "s|^$2 .*|$2 $3;|" "$1"; else echo "$2 $3;" >> "$1"; fi
+}
+newCase() { # dir
+    rm -rf "$1"; cp -r "$src/tutorials/cavity" "$1"
+    sed -i 's/^delta0 .*/delta0      0.05;/' "$1/system/particleDict"
+    # Gamma 10: with the tutorial's 1 this coarse cavity goes unstable near step 95.
+    sed -i 's/Gamma .*/Gamma 10;/' "$1/system/sphSchemes"
+    local cd="$1/system/controlDict"
+    setKey "$cd" deltaT 0.0005; setKey "$cd" endTime 0.01; setKey "$cd" writeControl timeStep
+    setKey "$cd" writeInterval 10; setKey "$cd" writeFormat binary; setKey "$cd" precision double
+    setKey "$cd" backend cpu
+    "$fill" -case "$1" > "$1/log.fill" 2>&1 || { echo "gcsphFillFluid failed"; cat "$1/log.fill"; exit 1; }
+}
+
+"$solve" -help > "$work/help" 2>&1; check "-help exits 0" $?
+grep -q -- "-backend" "$work/help"; check "-help lists -backend" $?
+
+# One run to 0.01 (20 steps).
+newCase "$work/one"
+"$solve" -case "$work/one" > "$work/one/log" 2>&1; check "runs 20 steps" $?
+[ -f "$work/one/0.005/lagrangian/fluid/positions" ] && [ -f "$work/one/0.01/lagrangian/boundary/p" ]; check "writes times 0.005 and 0.01" $?
+for f in positions U p rho mass kind; do [ -f "$work/one/0.01/lagrangian/fluid/$f" ] || false; done; check "fluid cloud fields" $?
+for f in positions U p rho mass kind n dS bodyId; do [ -f "$work/one/0.01/lagrangian/boundary/$f" ] || false; done; check "boundary cloud fields" $?
+dat="$work/one/postProcessing/diagnostics/0/diagnostics.dat"
+[ "$(grep -vc '^#' "$dat")" = "2" ]; check "diagnostics: one row per write" $?
+grep -q "^0.01 " "$dat"; check "diagnostics row of time 0.01" $?
+grep -q "maxDensityVariation  0.1  (default)" "$work/one/log"; check "settings logged with defaults" $?
+grep -q "particle-steps/s" "$work/one/log" && grep -q "ETA" "$work/one/log"; check "progress lines" $?
+grep -q "guard interventions" "$work/one/log"; check "guard count per write" $?
+
+# The same run split in two: to 0.005, then startFrom latestTime to 0.01.
+newCase "$work/split"
+setKey "$work/split/system/controlDict" endTime 0.005
+"$solve" -case "$work/split" > "$work/split/log1" 2>&1; check "first half" $?
+setKey "$work/split/system/controlDict" endTime 0.01
+setKey "$work/split/system/controlDict" startFrom latestTime
+"$solve" -case "$work/split" > "$work/split/log2" 2>&1; check "restart from latestTime" $?
+grep -q "starting from time 0.005" "$work/split/log2"; check "restart starts at 0.005" $?
+diff -r "$work/one/0.01" "$work/split/0.01" > /dev/null; check "split run equals one run, byte for byte" $?
+[ -f "$work/split/postProcessing/diagnostics/0.005/diagnostics.dat" ]; check "restart diagnostics under postProcessing/diagnostics/0.005" $?
+
+# SIGTERM: finish the step, write the current time, exit 0.
+newCase "$work/sig"
+setKey "$work/sig/system/controlDict" endTime 10
+"$solve" -case "$work/sig" > "$work/sig/log" 2>&1 &
+pid=$!
+for _ in $(seq 1 300); do grep -q "Step " "$work/sig/log" 2>/dev/null && break; sleep 0.05; done
+kill -TERM $pid; wait $pid; rc=$?
+[ $rc -eq 0 ]; check "SIGTERM exits 0" $?
+grep -q "Stop requested" "$work/sig/log"; check "SIGTERM: message" $?
+latest=$(ls "$work/sig" | grep -E '^[0-9.e-]+$' | sort -g | tail -1)
+[ "$latest" != "0" ] && [ -f "$work/sig/$latest/lagrangian/fluid/positions" ]; check "SIGTERM: time $latest written" $?
+
+# Instability: a speed of sound below the lid speed (|u| > cs) must stop the run.
+newCase "$work/bad"
+sed -i 's/^cs .*/cs 0.5;/' "$work/bad/constant/transportProperties"
+setKey "$work/bad/system/controlDict" endTime 1
+"$solve" -case "$work/bad" > "$work/bad/log" 2>&1; rc=$?
+[ $rc -ne 0 ] && grep -q "went unstable at step" "$work/bad/log" && grep -q "fluid particle" "$work/bad/log"; check "instability: message and exit 1" $?
+[ -z "$(ls -A "$work/bad" | grep -E '^\.')" ] && [ -f "$work/bad/0/lagrangian/fluid/positions" ]; check "instability: time 0 intact, no temporary left" $?
+
+# Bad input.
+newCase "$work/typo"
+echo "endTmie 1;" >> "$work/typo/system/controlDict"
+"$solve" -case "$work/typo" > "$work/typo/log" 2>&1; rc=$?
+[ $rc -ne 0 ] && grep -q "endTmie" "$work/typo/log"; check "unknown controlDict key is an error" $?
+"$solve" -case "$work/nonexistent" > "$work/log" 2>&1; [ $? -ne 0 ]; check "missing case is an error" $?
+
+if [ $fails -ne 0 ]; then echo "$fails check(s) failed"; exit 1; fi
+echo "all checks passed"

@@ -1,0 +1,176 @@
+// Whole steps of FluidSolver on every back-end (CUDA cases skip without a device):
+// a fluid at rest stays at rest; a hydrostatic box under a body force stays (nearly) at
+// rest; the cavity at delta0 = 0.05 (20 x 20 x 2) runs 200 steps stably and the lid
+// drives a flow of the right sign; a run split in two equals one run bit for bit.
+#include "FluidStepTestSupport.hpp"
+#include "common/Backends.hpp"
+#include "sph/EquationOfState.hpp"
+#include "sph/FluidSolver.hpp"
+#include "sph/TimeStepControl.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <gtest/gtest.h>
+
+using namespace gcsph;
+
+namespace {
+
+class FluidStep : public ::testing::TestWithParam<parallel::Backend> {
+protected:
+  void SetUp() override { GCSPH_SKIP_IF_UNAVAILABLE(GetParam()); }
+  parallel::Exec exec() const { return parallel::Exec{GetParam()}; }
+};
+
+double maxFluidSpeed(const test::Store& s)
+{
+  const test::Store h(s, parallel::Backend::cpu);
+  const auto c = h.cview();
+  double m = 0;
+  for (Index i = 0; i < h.size(); ++i)
+    if (c.kind[i] == particles::ParticleKind::fluid)
+      m = std::max(m, norm(c.velocity[i]));
+  return m;
+}
+
+geometry::BoxDomain cavity(Vec3d upper)
+{
+  geometry::BoxDomain d = test::boxDomain({0, 0, 0}, upper, geometry::FaceCondition::noSlip);
+  d.faces[3].type = geometry::FaceCondition::movingWall; // yMax: the lid
+  d.faces[3].wallVelocity = Vec3d{1, 0, 0};
+  d.faces[4].type = d.faces[5].type = geometry::FaceCondition::symmetry;
+  return d;
+}
+
+sph::FluidSolverSettings cavitySettings(const geometry::BoxDomain& d, double delta0)
+{
+  sph::FluidSolverSettings s = test::solverSettings(d, delta0);
+  s.rho0 = 1000;
+  s.nu = 0.01;
+  s.cs = 10;
+  s.beta = 0.01;
+  // Gamma 10, not the tutorial's 1: at this coarse resolution the lid-corner singularity
+  // drives |rho/rho0 - 1| past 0.1 by step ~95 with Gamma = 1 (see the solver's report).
+  s.Gamma = 10;
+  s.dt = sph::timeStep({delta0, s.cs, s.nu, 0.1, 1.0});
+  return s;
+}
+
+} // namespace
+
+TEST_P(FluidStep, FluidAtRestStaysAtRest)
+{
+  const geometry::BoxDomain d = test::boxDomain({0, 0, 0}, {0.6, 0.6, 0.6}, geometry::FaceCondition::noSlip);
+  sph::FluidSolverSettings s = test::solverSettings(d, 0.1);
+  s.nu = 0.01;
+  s.dt = sph::timeStep({0.1, s.cs, s.nu, 0.1, 1.0});
+  sph::FluidSolver<double> solver(exec(), s, test::boxStore(d, 0.1, s.rho0));
+  for (int k = 0; k < 50; ++k)
+    solver.step();
+  EXPECT_FALSE(solver.checkStability().has_value());
+  EXPECT_LT(maxFluidSpeed(solver.store()), 1e-10);
+  const auto diag = solver.diagnostics();
+  EXPECT_EQ(diag.guardInterventions, 0);
+  EXPECT_NEAR(diag.minDensityRatio, 1.0, 1e-12);
+  EXPECT_NEAR(diag.maxDensityRatio, 1.0, 1e-12);
+  EXPECT_EQ(solver.fluidCount(), 216);
+}
+
+TEST_P(FluidStep, HydrostaticBoxStaysNearlyAtRest)
+{
+  // Closed box, body force g on the fluid, hydrostatic initial state. The walls' (25)
+  // must hold the fluid: speeds stay far below sqrt(g H) (the free-fall scale).
+  const double g = 1.0, H = 0.6, delta0 = 0.1;
+  const geometry::BoxDomain d = test::boxDomain({0, 0, 0}, {0.6, H, 0.6}, geometry::FaceCondition::noSlip);
+  sph::FluidSolverSettings s = test::solverSettings(d, delta0);
+  s.nu = 0.01;
+  s.gFluid = Vec3d{0, -g, 0};
+  s.dt = sph::timeStep({delta0, s.cs, s.nu, 0.1, 1.0});
+  test::Store store = test::boxStore(d, delta0, s.rho0);
+  const sph::EquationOfState<double> eos{s.rho0, s.cs, s.gamma};
+  auto v = store.view();
+  for (Index i = 0; i < store.size(); ++i) {
+    v.p[i] = s.rho0 * g * (H - v.position[i].y);
+    v.rho[i] = eos.density(v.p[i]);
+  }
+  sph::FluidSolver<double> solver(exec(), s, store);
+  for (int k = 0; k < 50; ++k)
+    solver.step();
+  EXPECT_FALSE(solver.checkStability().has_value());
+  const double umax = maxFluidSpeed(solver.store());
+  EXPECT_LT(umax, 1e-3 * std::sqrt(g * H)) << "max |u| after 50 steps";
+  // And the fluid keeps its hydrostatic pressure, to 2% of rho0 g H.
+  const test::Store h(solver.store(), parallel::Backend::cpu);
+  const auto c = h.cview();
+  for (Index i = 0; i < solver.fluidCount(); ++i)
+    EXPECT_NEAR(c.p[i], s.rho0 * g * (H - c.position[i].y), 0.02 * s.rho0 * g * H) << "fluid particle " << i;
+  EXPECT_EQ(solver.diagnostics().guardInterventions, 0);
+}
+
+TEST_P(FluidStep, CavityRunsStablyAndTheLidDrivesTheFlow)
+{
+  const double delta0 = 0.05;
+  const geometry::BoxDomain d = cavity({1, 1, 0.1});
+  sph::FluidSolver<double> solver(exec(), cavitySettings(d, delta0), test::boxStore(d, delta0, 1000));
+  ASSERT_EQ(solver.fluidCount(), 800);
+  for (int k = 0; k < 200; ++k) {
+    solver.step();
+    const auto bad = solver.checkStability();
+    ASSERT_FALSE(bad.has_value()) << "step " << k + 1 << ": " << bad->reason << " at particle " << bad->particle;
+  }
+  const auto diag = solver.diagnostics();
+  EXPECT_GT(diag.kineticEnergy, 0.1);
+  EXPECT_LT(diag.maxSpeed, 1.0);
+  EXPECT_GT(diag.minDensityRatio, 0.95);
+  EXPECT_LT(diag.maxDensityRatio, 1.05);
+  EXPECT_EQ(diag.fallbacksB, 0);
+  // The centreline x = 0.5: u_x > 0 under the lid, u_x < 0 near the bottom (return flow).
+  const test::Store h(solver.store(), parallel::Backend::cpu);
+  const auto c = h.cview();
+  double top = 0, bottom = 0;
+  int nTop = 0, nBottom = 0;
+  for (Index i = 0; i < solver.fluidCount(); ++i) {
+    if (std::abs(c.position[i].x - 0.5) > 0.05)
+      continue;
+    if (c.position[i].y > 0.95)
+      top += c.velocity[i].x, ++nTop;
+    if (c.position[i].y < 0.3)
+      bottom += c.velocity[i].x, ++nBottom;
+  }
+  ASSERT_GT(nTop, 0);
+  ASSERT_GT(nBottom, 0);
+  EXPECT_GT(top / nTop, 0.2);
+  EXPECT_LT(bottom / nBottom, 0.0);
+}
+
+TEST_P(FluidStep, SplitRunEqualsOneRunBitwise)
+{
+  const double delta0 = 0.1;
+  const geometry::BoxDomain d = cavity({0.6, 0.6, 0.6});
+  const sph::FluidSolverSettings s = cavitySettings(d, delta0);
+  const test::Store start = test::boxStore(d, delta0, 1000);
+  sph::FluidSolver<double> one(exec(), s, start);
+  for (int k = 0; k < 20; ++k)
+    one.step();
+  sph::FluidSolver<double> first(exec(), s, start);
+  for (int k = 0; k < 10; ++k)
+    first.step();
+  const test::Store half(first.store(), parallel::Backend::cpu); // what a restart reads back
+  sph::FluidSolver<double> second(exec(), s, half);
+  for (int k = 0; k < 10; ++k)
+    second.step();
+  const test::Store a(one.store(), parallel::Backend::cpu), b(second.store(), parallel::Backend::cpu);
+  ASSERT_EQ(a.size(), b.size());
+  const auto ca = a.cview(), cb = b.cview();
+  const auto same = [](const auto& x, const auto& y, Index n) {
+    return std::memcmp(x.data(), y.data(), n * sizeof(x[0])) == 0;
+  };
+  EXPECT_TRUE(same(ca.position, cb.position, a.size()));
+  EXPECT_TRUE(same(ca.velocity, cb.velocity, a.size()));
+  EXPECT_TRUE(same(ca.rho, cb.rho, a.size()));
+  EXPECT_TRUE(same(ca.p, cb.p, a.size()));
+  EXPECT_GT(maxFluidSpeed(a), 0.02) << "the lid must have set the fluid moving";
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, FluidStep, ::testing::ValuesIn(test::allBackends()), test::backendParamName);

@@ -1,0 +1,132 @@
+#pragma once
+// Test support for the solver tests (tests/sph/solver.cmake): a box case built in memory
+// as gcsphFillFluid builds it (geometry/BoxLattice.hpp), and the sorted store with its
+// neighbour list, volumes and correction tensors (the state one evaluation of F sees).
+#include "geometry/BoxDomain.hpp"
+#include "geometry/BoxLattice.hpp"
+#include "parallel/DeviceArray.hpp"
+#include "parallel/DeviceMemory.hpp"
+#include "parallel/Exec.hpp"
+#include "particles/ParticleStore.hpp"
+#include "sph/CorrectionTensors.hpp"
+#include "sph/CsrNeighbourView.hpp"
+#include "sph/FluidSolverSettings.hpp"
+#include "sph/NeighbourSearch.hpp"
+#include "sph/OperatorFields.hpp"
+#include "sph/QuinticKernel.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace gcsph::test {
+
+using Store = particles::ParticleStore<double>;
+
+inline geometry::BoxDomain boxDomain(Vec3d lower, Vec3d upper, geometry::FaceCondition all)
+{
+  geometry::BoxDomain d;
+  d.min = lower;
+  d.max = upper;
+  for (auto& f : d.faces)
+    f.type = all;
+  return d;
+}
+
+// Fluid filling the whole box (velocity u), then the boundary layer; rho = rho0, p = 0.
+inline Store boxStore(const geometry::BoxDomain& domain, double delta0, double rho0, Vec3d u = {})
+{
+  const geometry::FluidLattice fluid =
+      geometry::fillFluidRegions(domain, {geometry::BoxRegion{"all", domain.min, domain.max, u}}, delta0);
+  const geometry::BoundaryLayer layer = geometry::boundaryLayer(domain, delta0);
+  const Index nf = static_cast<Index>(fluid.position.size());
+  const Index nb = static_cast<Index>(layer.position.size());
+  Store s(parallel::Backend::cpu, nf + nb);
+  auto v = s.view();
+  const double mass = rho0 * delta0 * delta0 * delta0;
+  for (Index i = 0; i < nf + nb; ++i) {
+    const bool isFluid = i < nf;
+    const std::size_t k = static_cast<std::size_t>(isFluid ? i : i - nf);
+    v.position[i] = isFluid ? fluid.position[k] : layer.position[k];
+    v.velocity[i] = isFluid ? fluid.velocity[k] : layer.velocity[k];
+    v.rho[i] = rho0;
+    v.p[i] = 0;
+    v.mass[i] = mass;
+    v.kind[i] = isFluid ? particles::ParticleKind::fluid
+                        : (layer.kind[k] == geometry::BoundarySiteKind::wall ? particles::ParticleKind::wall
+                                                                             : particles::ParticleKind::symmetry);
+    v.normal[i] = isFluid ? Vec3d{} : layer.normal[k];
+    v.area[i] = isFluid ? 0.0 : layer.area[k];
+    v.bodyId[i] = -1;
+  }
+  return s;
+}
+
+inline sph::PeriodicBox<double> periodicBox(const geometry::BoxDomain& domain)
+{
+  sph::PeriodicBox<double> box;
+  box.lower = domain.min;
+  box.length = domain.length();
+  for (int a = 0; a < 3; ++a)
+    box.periodic[a] = domain.periodic(a);
+  return box;
+}
+
+inline sph::FluidSolverSettings solverSettings(const geometry::BoxDomain& domain, double delta0)
+{
+  sph::FluidSolverSettings s;
+  s.delta0 = delta0;
+  s.lower = domain.min;
+  s.upper = domain.max;
+  for (int a = 0; a < 3; ++a)
+    s.periodic[static_cast<std::size_t>(a)] = domain.periodic(a);
+  return s;
+}
+
+// The store sorted by cell (CPU) with its CSR list at R = 3 delta0, V = m / rho and B, Bhat.
+struct PreparedParticles {
+  Store store;
+  std::unique_ptr<sph::NeighbourSearch<double>> search;
+  sph::CsrNeighbourView<double> nv{};
+  sph::QuinticKernel<double> kernel;
+  parallel::DeviceArray<double> volume;
+  parallel::DeviceArray<sph::SymTensor3<double>> b, bhat;
+  parallel::DeviceArray<std::int32_t> flags;
+  sph::CorrectionFallbacks fallbacks{};
+
+  PreparedParticles(Store s, const sph::PeriodicBox<double>& box, double delta0)
+      : store(std::move(s)),
+        search(std::make_unique<sph::NeighbourSearch<double>>(parallel::Exec::cpu(), box, 3 * delta0)), kernel(delta0)
+  {
+    const parallel::Exec exec = parallel::Exec::cpu();
+    const Index n = store.size();
+    {
+      const auto perm = search->sort(store.position().cview());
+      parallel::DeviceArray<Index> p(exec.backend, n);
+      parallel::copyBytes(exec.backend, p.data(), exec.backend, perm.data(), p.bytes());
+      store.reorder(exec, p);
+    }
+    search->buildCsr(store.position().cview());
+    nv = search->csr(store.position().cview());
+    updateVolumes();
+  }
+
+  void updateVolumes()
+  {
+    const Index n = store.size();
+    volume = parallel::DeviceArray<double>(parallel::Backend::cpu, n);
+    b = parallel::DeviceArray<sph::SymTensor3<double>>(parallel::Backend::cpu, n);
+    bhat = parallel::DeviceArray<sph::SymTensor3<double>>(parallel::Backend::cpu, n);
+    flags = parallel::DeviceArray<std::int32_t>(parallel::Backend::cpu, n);
+    const auto c = store.cview();
+    auto vol = volume.view();
+    for (Index i = 0; i < n; ++i)
+      vol[i] = c.mass[i] / c.rho[i];
+    fallbacks = sph::computeCorrectionTensors<double>(parallel::Exec::cpu(), kernel, nv, volume.cview(),
+                                                      sph::ParticleRange::all(n), {b.view(), bhat.view(), flags.view()},
+                                                      search->workspace());
+  }
+
+  sph::OperatorFields<double> fields() const { return {volume.cview(), b.cview(), bhat.cview()}; }
+};
+
+} // namespace gcsph::test

@@ -1,0 +1,126 @@
+// Particle shifting (17)-(19): a uniform (periodic) lattice is a fixed point; near walls
+// the component into the wall is removed so that no particle crosses a wall, where the
+// raw displacement would push some across; the Taylor correction (18)-(19) of the fields.
+#include "sph/Shifting.hpp"
+
+#include "FluidStepTestSupport.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <gtest/gtest.h>
+#include <limits>
+#include <random>
+
+using namespace gcsph;
+
+namespace {
+
+constexpr double delta0 = 0.1;
+
+parallel::DeviceArray<Vec3d> displacement(const test::PreparedParticles& pp, double factor, double nearDistance)
+{
+  const Index n = pp.store.size();
+  parallel::DeviceArray<Vec3d> shift(parallel::Backend::cpu, n);
+  const auto c = pp.store.cview();
+  const sph::ShiftingInputs<double> in{c.kind, c.normal, 3 * delta0, nearDistance, factor};
+  parallel::parallelFor(parallel::Exec::cpu(), n,
+                        sph::ShiftingDisplacement<double, sph::CsrNeighbourView<double>>{pp.nv, in, shift.view()});
+  return shift;
+}
+
+} // namespace
+
+TEST(Shifting, UniformLatticeIsAFixedPoint)
+{
+  const geometry::BoxDomain d = test::boxDomain({0, 0, 0}, {1, 1, 1}, geometry::FaceCondition::periodic);
+  const test::PreparedParticles pp(test::boxStore(d, delta0, 1000), test::periodicBox(d), delta0);
+  const auto shift = displacement(pp, 0.01 * 1.0 * 1e-3, delta0);
+  double worst = 0;
+  for (Index i = 0; i < pp.store.size(); ++i)
+    worst = std::max(worst, norm(shift.view()[i]));
+  EXPECT_EQ(pp.store.size(), 1000);
+  EXPECT_LT(worst, 1e-12 * delta0);
+}
+
+TEST(Shifting, NoParticleCrossesAWall)
+{
+  const geometry::BoxDomain d = test::boxDomain({0, 0, 0}, {1, 1, 1}, geometry::FaceCondition::noSlip);
+  test::Store s = test::boxStore(d, delta0, 1000);
+  // Particle A 0.3 delta0 from the wall xMin, particle B 0.05 delta0 behind it: the 1/r^2
+  // of (17) makes B push A into the wall (raw), and A must not cross with the removal.
+  auto v = s.view();
+  const auto nearest = [&](Vec3d x) {
+    Index best = 0;
+    for (Index i = 0; i < s.size(); ++i)
+      if (v.kind[i] == particles::ParticleKind::fluid && norm(v.position[i] - x) < norm(v.position[best] - x))
+        best = i;
+    return best;
+  };
+  const Index a = nearest({0.05, 0.55, 0.55}), b = nearest({0.15, 0.55, 0.55});
+  v.position[a].x = 0.3 * delta0;
+  v.position[b].x = 0.35 * delta0;
+  // And a jittered interior, so that most particles shift a little.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> jitter(-0.1 * delta0, 0.1 * delta0);
+  for (Index i = 0; i < s.size(); ++i)
+    if (v.kind[i] == particles::ParticleKind::fluid && i != a && i != b)
+      for (int k = 0; k < 3; ++k)
+        v.position[i][k] += jitter(rng);
+  const test::PreparedParticles pp(std::move(s), test::periodicBox(d), delta0);
+  const double factor = 3e-5; // beta |u|max dt
+  const auto raw = displacement(pp, factor, -std::numeric_limits<double>::infinity());
+  const auto kept = displacement(pp, factor, delta0);
+  const auto c = pp.store.cview();
+  const auto outside = [&](const Vec3d& x) {
+    for (int k = 0; k < 3; ++k)
+      if (x[k] <= 0 || x[k] >= 1)
+        return true;
+    return false;
+  };
+  Index rawCrossings = 0, crossings = 0, moved = 0;
+  for (Index i = 0; i < pp.store.size(); ++i) {
+    if (c.kind[i] != particles::ParticleKind::fluid) {
+      EXPECT_EQ(norm(kept.view()[i]), 0.0) << "boundary particles never shift";
+      continue;
+    }
+    rawCrossings += outside(c.position[i] + raw.view()[i]) ? 1 : 0;
+    crossings += outside(c.position[i] + kept.view()[i]) ? 1 : 0;
+    moved += norm(kept.view()[i]) > 1e-6 * delta0 ? 1 : 0;
+  }
+  EXPECT_GT(rawCrossings, 0) << "the test needs raw shifts that would cross a wall";
+  EXPECT_EQ(crossings, 0) << "of " << rawCrossings << " raw crossings";
+  EXPECT_GT(moved, 900);
+}
+
+TEST(Shifting, TaylorCorrectionOfTheFields)
+{
+  const Index n = 2;
+  std::vector<particles::ParticleKind> kind{particles::ParticleKind::fluid, particles::ParticleKind::wall};
+  std::vector<Vec3d> shift{{0.01, -0.02, 0.005}, {0.01, 0, 0}};
+  sph::Mat3<double> g; // (grad u)_ab = d u_b / d x_a
+  g.r0 = {1, 2, 0};
+  g.r1 = {0, 3, 0};
+  g.r2 = {0, 0, -1};
+  std::vector<sph::Mat3<double>> gradU{g, g};
+  std::vector<Vec3d> gradP{{100, 200, -50}, {100, 0, 0}};
+  std::vector<Vec3d> x{{0.5, 0.5, 0.5}, {0, 0, 0}}, u{{1, 1, 1}, {0, 0, 0}};
+  const sph::EquationOfState<double> eos{1000, 10, 7};
+  std::vector<double> rho{1001, 1000}, p{eos.pressure(1001), 0};
+  const auto span = [](auto& vec) {
+    return parallel::Span<std::remove_reference_t<decltype(vec[0])>>{vec.data(), static_cast<Index>(vec.size())};
+  };
+  const sph::ShiftingApply<double> apply{span(kind), span(shift), span(gradU), span(gradP), eos,
+                                         span(x),    span(u),     span(rho),   span(p)};
+  for (Index i = 0; i < n; ++i)
+    apply(i);
+  // du_b = sum_a dr_a (grad u)_ab = (0.01 * 1, 0.01 * 2 - 0.02 * 3, -0.005).
+  EXPECT_NEAR(u[0].x, 1.01, 1e-15);
+  EXPECT_NEAR(u[0].y, 1 + 0.02 - 0.06, 1e-15);
+  EXPECT_NEAR(u[0].z, 1 - 0.005, 1e-15);
+  EXPECT_NEAR(x[0].x, 0.51, 1e-15);
+  const double dp = 100 * 0.01 - 200 * 0.02 - 50 * 0.005;
+  EXPECT_NEAR(rho[0], 1001 + std::pow(1000.0 / 1001, 6) * dp / 100, 1e-12);
+  EXPECT_DOUBLE_EQ(p[0], eos.pressure(rho[0]));
+  EXPECT_EQ(x[1].x, 0.0) << "boundary particles are not moved";
+  EXPECT_EQ(rho[1], 1000.0);
+}

@@ -1,0 +1,113 @@
+// The wall pressure (25): a fluid at rest under a body force in a closed box has the
+// hydrostatic pressure p = rho0 g (H - y); the walls must reproduce it (and the fluid's
+// corrected pressure gradient must then be rho0 g), and give 0 for a fluid at rest
+// without body force. Starting from wrong wall pressures, Jacobi sweeps of (25) must
+// approach the hydrostatic wall pressure.
+#include "sph/WallPressure.hpp"
+
+#include "FluidStepTestSupport.hpp"
+#include "sph/CorrectedGradient.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <gtest/gtest.h>
+
+using namespace gcsph;
+
+namespace {
+
+constexpr double rho0 = 1000, g = 9.81, delta0 = 0.1, H = 1.0;
+
+struct Hydrostatic : ::testing::Test {
+  test::PreparedParticles pp{
+      test::boxStore(test::boxDomain({0, 0, 0}, {1, H, 1}, geometry::FaceCondition::noSlip), delta0, rho0),
+      test::periodicBox(test::boxDomain({0, 0, 0}, {1, H, 1}, geometry::FaceCondition::noSlip)), delta0};
+  Index n = pp.store.size();
+  parallel::DeviceArray<Vec3d> lapU{parallel::Backend::cpu, n};
+  parallel::DeviceArray<double> pOut{parallel::Backend::cpu, n};
+  parallel::DeviceArray<std::int32_t> fell{parallel::Backend::cpu, n};
+
+  static double exact(const Vec3d& x) { return rho0 * g * (H - x.y); }
+
+  void sweep(Vec3d gFluid)
+  {
+    const auto c = pp.store.cview();
+    sph::wallPressure<double>(parallel::Exec::cpu(), pp.kernel, pp.nv, pp.fields(),
+                              {c.kind, c.normal, c.rho, c.p, lapU.cview(), {}, 0.01, gFluid},
+                              sph::ParticleRange::all(n), {pOut.view(), fell.view()});
+  }
+};
+
+} // namespace
+
+TEST_F(Hydrostatic, WallsReproduceTheHydrostaticPressure)
+{
+  auto v = pp.store.view();
+  for (Index i = 0; i < n; ++i)
+    v.p[i] = exact(v.position[i]);
+  ASSERT_EQ(pp.fallbacks.b, 0);
+  sweep({0, -g, 0});
+  double worst = 0;
+  Index walls = 0;
+  for (Index i = 0; i < n; ++i) {
+    if (v.kind[i] != particles::ParticleKind::wall)
+      continue;
+    ++walls;
+    ASSERT_EQ(fell.view()[i], 0) << "wall particle " << i;
+    worst = std::max(worst, std::abs(pOut.view()[i] - exact(v.position[i])));
+  }
+  EXPECT_GT(walls, 700);
+  EXPECT_LT(worst, 1e-9 * rho0 * g * H) << "max |p - rho0 g (H - y)| over the walls";
+
+  // The fluid's corrected gradient with those wall values: -rho0 g e_y.
+  parallel::DeviceArray<Vec3d> gradP(parallel::Backend::cpu, n);
+  sph::correctedGradient<double>(parallel::Exec::cpu(), pp.kernel, pp.nv, pp.fields(), pOut.cview(),
+                                 sph::ParticleRange::all(n), gradP.view());
+  // pOut holds the wall values only; fluid values are the exact ones.
+  for (Index i = 0; i < n; ++i)
+    if (v.kind[i] == particles::ParticleKind::fluid)
+      pOut.view()[i] = v.p[i];
+  sph::correctedGradient<double>(parallel::Exec::cpu(), pp.kernel, pp.nv, pp.fields(), pOut.cview(),
+                                 sph::ParticleRange::all(n), gradP.view());
+  double worstGrad = 0;
+  for (Index i = 0; i < n; ++i)
+    if (v.kind[i] == particles::ParticleKind::fluid)
+      worstGrad = std::max(worstGrad, norm(gradP.view()[i] - Vec3d{0, -rho0 * g, 0}));
+  EXPECT_LT(worstGrad, 1e-8 * rho0 * g);
+}
+
+TEST_F(Hydrostatic, FluidAtRestWithoutBodyForceGivesZero)
+{
+  sweep({0, 0, 0});
+  const auto c = pp.store.cview();
+  for (Index i = 0; i < n; ++i) {
+    if (c.kind[i] == particles::ParticleKind::wall) {
+      ASSERT_EQ(fell.view()[i], 0) << i;
+      ASSERT_EQ(pOut.view()[i], 0.0) << i;
+    }
+  }
+}
+
+TEST_F(Hydrostatic, JacobiSweepsApproachTheHydrostaticWallPressure)
+{
+  auto v = pp.store.view();
+  for (Index i = 0; i < n; ++i)
+    v.p[i] = v.kind[i] == particles::ParticleKind::fluid ? exact(v.position[i]) : 0.0;
+  const auto wallError = [&] {
+    double worst = 0;
+    for (Index i = 0; i < n; ++i)
+      if (v.kind[i] == particles::ParticleKind::wall)
+        worst = std::max(worst, std::abs(v.p[i] - exact(v.position[i])));
+    return worst;
+  };
+  const double before = wallError();
+  for (int k = 0; k < 30; ++k) {
+    sweep({0, -g, 0});
+    for (Index i = 0; i < n; ++i)
+      if (v.kind[i] == particles::ParticleKind::wall)
+        v.p[i] = pOut.view()[i];
+  }
+  const double after = wallError();
+  EXPECT_GT(before, 0.5 * rho0 * g * H);
+  EXPECT_LT(after, 1e-3 * before) << "wall error before " << before << ", after 30 sweeps " << after;
+}
