@@ -184,11 +184,46 @@ ParticleStore<Real> readCloud(const fs::path& timeDir, std::string_view cloud, C
   return ParticleStore<Real>(host, space);
 }
 
+template <class Real>
+ParticleStore<Real> readFluidAndBoundary(const fs::path& timeDir)
+{
+  const auto fluid = readCloud<Real>(timeDir, "fluid", CloudLayout::fluid);
+  const auto boundary = readCloud<Real>(timeDir, "boundary", CloudLayout::boundary);
+  ParticleStore<Real> all(parallel::Backend::cpu, fluid.size() + boundary.size());
+  auto a = all.view();
+  Index k = 0;
+  for (const auto* cloud : {&fluid, &boundary}) {
+    const auto c = cloud->view();
+    for (Index i = 0; i < c.n; ++i, ++k) {
+      a.position[k] = c.position[i];
+      a.velocity[k] = c.velocity[i];
+      a.rho[k] = c.rho[i];
+      a.p[k] = c.p[i];
+      a.mass[k] = c.mass[i];
+      a.kind[k] = c.kind[i];
+      a.normal[k] = c.normal[i];
+      a.area[k] = c.area[i];
+      a.bodyId[k] = c.bodyId[i];
+    }
+  }
+  for (Index i = 0; i < fluid.size(); ++i)
+    if (a.kind[i] != ParticleKind::fluid)
+      throw core::Error(cloudPath(timeDir, "fluid").string() + ": particle " + std::to_string(i) +
+                        " is not of kind fluid (0)");
+  for (Index i = fluid.size(); i < all.size(); ++i)
+    if (a.kind[i] == ParticleKind::fluid)
+      throw core::Error(cloudPath(timeDir, "boundary").string() + ": particle " + std::to_string(i - fluid.size()) +
+                        " is of kind fluid (0)");
+  return all;
+}
+
 template void writeCloud<float>(const fs::path&, std::string_view, const ParticleStore<float>&, CloudLayout,
                                 core::WriteFormat, std::string_view);
 template void writeCloud<double>(const fs::path&, std::string_view, const ParticleStore<double>&, CloudLayout,
                                  core::WriteFormat, std::string_view);
 template ParticleStore<float> readCloud<float>(const fs::path&, std::string_view, CloudLayout, parallel::Backend);
 template ParticleStore<double> readCloud<double>(const fs::path&, std::string_view, CloudLayout, parallel::Backend);
+template ParticleStore<float> readFluidAndBoundary<float>(const fs::path&);
+template ParticleStore<double> readFluidAndBoundary<double>(const fs::path&);
 
 }  // namespace gcsph::particles

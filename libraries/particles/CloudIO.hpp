@@ -53,6 +53,12 @@ template <class Real>
 ParticleStore<Real> readCloud(const std::filesystem::path& timeDir, std::string_view cloud, CloudLayout layout,
                               parallel::Backend space = parallel::Backend::cpu);
 
+// The particles of a time folder in one host store, the fluid cloud first and then the
+// boundary cloud (the order the solver keeps and writes back). A fluid-cloud particle of
+// another kind, or a boundary-cloud particle of kind fluid, is an error naming the file.
+template <class Real>
+ParticleStore<Real> readFluidAndBoundary(const std::filesystem::path& timeDir);
+
 extern template void writeCloud<float>(const std::filesystem::path&, std::string_view, const ParticleStore<float>&,
                                        CloudLayout, core::WriteFormat, std::string_view);
 extern template void writeCloud<double>(const std::filesystem::path&, std::string_view, const ParticleStore<double>&,
@@ -61,5 +67,8 @@ extern template ParticleStore<float> readCloud<float>(const std::filesystem::pat
                                                       parallel::Backend);
 extern template ParticleStore<double> readCloud<double>(const std::filesystem::path&, std::string_view, CloudLayout,
                                                         parallel::Backend);
+
+extern template ParticleStore<float> readFluidAndBoundary<float>(const std::filesystem::path&);
+extern template ParticleStore<double> readFluidAndBoundary<double>(const std::filesystem::path&);
 
 }  // namespace gcsph::particles

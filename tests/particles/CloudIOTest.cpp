@@ -238,5 +238,40 @@ TEST(CloudIO, InvalidKindAndBodyId)
   }
 }
 
+TEST(CloudIO, FluidAndBoundaryReadIntoOneStoreFluidFirst)
+{
+  ScratchCase scratch;
+  const fs::path t = scratch.root() / "0";
+  // Fluid particles of kind 0 only, boundary particles of kinds 1..3 only.
+  auto fluid = test::filledHostStore<double>(8);
+  for (Index i = 0; i < fluid.size(); ++i) fluid.view().kind[i] = ParticleKind::fluid;
+  auto boundary = test::filledHostStore<double>(5);
+  for (Index i = 0; i < boundary.size(); ++i) boundary.view().kind[i] = ParticleKind::wall;
+  writeCloud(t, "fluid", fluid, CloudLayout::fluid, WriteFormat::binary);
+  writeCloud(t, "boundary", boundary, CloudLayout::boundary, WriteFormat::binary);
+  const auto all = readFluidAndBoundary<double>(t);
+  ASSERT_EQ(all.size(), 13);
+  const auto v = all.cview();
+  for (Index i = 0; i < 8; ++i) {
+    EXPECT_EQ(v.position[i], fluid.cview().position[i]);
+    EXPECT_EQ(v.kind[i], ParticleKind::fluid);
+    EXPECT_EQ(v.bodyId[i], -1);  // a fluid cloud has no bodyId field
+  }
+  for (Index i = 0; i < 5; ++i) {
+    EXPECT_EQ(v.position[8 + i], boundary.cview().position[i]);
+    EXPECT_EQ(v.normal[8 + i], boundary.cview().normal[i]);
+    EXPECT_EQ(v.kind[8 + i], ParticleKind::wall);
+  }
+  // A boundary particle of kind fluid is named.
+  boundary.view().kind[3] = ParticleKind::fluid;
+  writeCloud(t, "boundary", boundary, CloudLayout::boundary, WriteFormat::binary);
+  try {
+    readFluidAndBoundary<double>(t);
+    FAIL() << "no error";
+  } catch (const core::Error& e) {
+    EXPECT_EQ(std::string(e.what()), cloudPath(t, "boundary").string() + ": particle 3 is of kind fluid (0)");
+  }
+}
+
 }  // namespace
 }  // namespace gcsph::particles

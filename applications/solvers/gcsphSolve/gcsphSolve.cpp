@@ -51,39 +51,6 @@ extern "C" void requestStop(int)
 
 template <class Real> using Store = particles::ParticleStore<Real>;
 
-// Fluid cloud then boundary cloud in one host store (the order FluidSolver keeps).
-template <class Real> Store<Real> readParticles(const std::filesystem::path& timeDir)
-{
-  const auto fluid = particles::readCloud<Real>(timeDir, "fluid", particles::CloudLayout::fluid);
-  const auto boundary = particles::readCloud<Real>(timeDir, "boundary", particles::CloudLayout::boundary);
-  Store<Real> all(parallel::Backend::cpu, fluid.size() + boundary.size());
-  auto a = all.view();
-  Index k = 0;
-  for (const auto* cloud : {&fluid, &boundary}) {
-    const auto c = cloud->view();
-    for (Index i = 0; i < c.n; ++i, ++k) {
-      a.position[k] = c.position[i];
-      a.velocity[k] = c.velocity[i];
-      a.rho[k] = c.rho[i];
-      a.p[k] = c.p[i];
-      a.mass[k] = c.mass[i];
-      a.kind[k] = c.kind[i];
-      a.normal[k] = c.normal[i];
-      a.area[k] = c.area[i];
-      a.bodyId[k] = c.bodyId[i];
-    }
-  }
-  for (Index i = 0; i < fluid.size(); ++i)
-    if (a.kind[i] != particles::ParticleKind::fluid)
-      throw core::Error(particles::cloudPath(timeDir, "fluid").string() + ": particle " + std::to_string(i) +
-                        " is not of kind fluid (0)");
-  for (Index i = fluid.size(); i < all.size(); ++i)
-    if (a.kind[i] == particles::ParticleKind::fluid)
-      throw core::Error(particles::cloudPath(timeDir, "boundary").string() + ": particle " +
-                        std::to_string(i - fluid.size()) + " is of kind fluid (0)");
-  return all;
-}
-
 // Particles [begin, end) of a host store.
 template <class Real> Store<Real> slice(const Store<Real>& all, Index begin, Index end)
 {
@@ -117,7 +84,7 @@ public:
   Run(const core::CaseDirectory& caseDir, const solve::SolveControl& control, const parallel::Exec& exec,
       const core::CaseDirectory::Time& start, core::Log& log)
       : caseDir_(caseDir), control_(control), log_(log), start_(start),
-        solver_(exec, control.fluid, readParticles<Real>(caseDir.timePath(start.name)))
+        solver_(exec, control.fluid, particles::readFluidAndBoundary<Real>(caseDir.timePath(start.name)))
   {
     const std::filesystem::path dir = caseDir.root() / "postProcessing" / "diagnostics" / start.name;
     std::filesystem::create_directories(dir);

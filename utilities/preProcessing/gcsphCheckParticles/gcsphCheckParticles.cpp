@@ -57,32 +57,6 @@ struct Volume {
   GCSPH_HD void operator()(Index i) const { volume[i] = mass[i] / rho[i]; }
 };
 
-// The particles of both clouds in one store (fluid first), on the host.
-template <class Real>
-particles::ParticleStore<Real> readParticles(const std::filesystem::path& timeDir)
-{
-  const auto fluid = particles::readCloud<Real>(timeDir, "fluid", particles::CloudLayout::fluid);
-  const auto boundary = particles::readCloud<Real>(timeDir, "boundary", particles::CloudLayout::boundary);
-  particles::ParticleStore<Real> all(parallel::Backend::cpu, fluid.size() + boundary.size());
-  auto a = all.view();
-  Index k = 0;
-  for (const auto* cloud : {&fluid, &boundary}) {
-    const auto c = cloud->view();
-    for (Index i = 0; i < c.n; ++i, ++k) {
-      a.position[k] = c.position[i];
-      a.velocity[k] = c.velocity[i];
-      a.rho[k] = c.rho[i];
-      a.p[k] = c.p[i];
-      a.mass[k] = c.mass[i];
-      a.kind[k] = c.kind[i];
-      a.normal[k] = c.normal[i];
-      a.area[k] = c.area[i];
-      a.bodyId[k] = c.bodyId[i];
-    }
-  }
-  return all;
-}
-
 struct KindReport {
   Index count = 0;
   Index minNeighbours = 1 << 30, maxNeighbours = 0;
@@ -119,7 +93,7 @@ int check(const Options& opt, const core::Dictionary& particleDict, const core::
 
   // Read, move to the back-end, sort by cell.
   const std::filesystem::path timeDir = opt.caseDir.timePath(opt.timeName);
-  particles::ParticleStore<Real> store(readParticles<Real>(timeDir), exec.backend);
+  particles::ParticleStore<Real> store(particles::readFluidAndBoundary<Real>(timeDir), exec.backend);
   const Index n = store.size();
   sph::NeighbourSearch<Real> search(exec, box, R);
   {
