@@ -1,11 +1,15 @@
 #pragma once
-// GCSPH_UNROLL: asks nvcc to unroll the next fixed-trip-count loop, so that the small
-// local arrays of the per-particle algebra (SymTensor3, the 6x6 system of (11)) are indexed
-// with compile-time constants and stay in registers instead of spilling to local memory.
-// Only nvcc's device pass sees it: g++ (and nvcc's host pass, which hands the code to g++)
-// unrolls such loops itself at -O2/-O3, and would warn about an unknown pragma.
+// GCSPH_UNROLL: full unrolling of the short fixed-count loops over tensor components
+// (CorrectionSums, the 6x6 algebra). On the GPU nvcc's `unroll`; on the host GCC's
+// `GCC unroll` (without it GCC keeps the 10- and 15-entry moment loops rolled, with table
+// lookups and runtime component indexing, which made the CPU correction pass ~28x a
+// gradient pass) or clang's `unroll`.
 #if defined(__CUDA_ARCH__)
 #define GCSPH_UNROLL _Pragma("unroll")
+#elif defined(__clang__)
+#define GCSPH_UNROLL _Pragma("unroll")
+#elif defined(__GNUC__)
+#define GCSPH_UNROLL _Pragma("GCC unroll 16")
 #else
 #define GCSPH_UNROLL
 #endif
