@@ -11,6 +11,7 @@
 #include "sph/CorrectedGradient.hpp"
 #include "sph/CorrectedVectorGradient.hpp"
 #include "sph/CorrectedVectorLaplacian.hpp"
+#include "sph/FluidSideCorrection.hpp"
 #include "sph/FluidStepGuard.hpp"
 #include "sph/MomentumRate.hpp"
 #include "sph/PredictorCorrector.hpp"
@@ -170,8 +171,9 @@ FluidSolver<Real>::FluidSolver(const parallel::Exec& exec, const FluidSolverSett
     *a = Array<Vec3<Real>>(exec_.backend, n);
   gradU_ = Array<Mat3<Real>>(exec_.backend, n);
   b_ = Array<SymTensor3<Real>>(exec_.backend, n);
+  bBoundary_ = Array<SymTensor3<Real>>(exec_.backend, n);
   bhat_ = Array<SymTensor3<Real>>(exec_.backend, n);
-  for (auto* a : {&flags_, &boundaryFellBack_, &intervened_})
+  for (auto* a : {&flags_, &boundaryFellBack_, &boundaryBFellBack_, &intervened_})
     *a = Array<std::int32_t>(exec_.backend, n);
   permutation_ = Array<Index>(exec_.backend, n);
   keys_ = Array<std::uint32_t>(exec_.backend, n);
@@ -205,18 +207,27 @@ template <class Real> void FluidSolver<Real>::evaluateRates(const CsrNeighbourVi
   correctedVectorGradient<Real>(exec_, kernel_, nv, fields, c.velocity, all, gradU_.view());
   correctedVectorLaplacian<Real>(exec_, kernel_, nv, fields, c.velocity, gradU_.cview(), all, lapU_.view());
 
-  // Boundary values: one Jacobi sweep from the current neighbour values.
+  // Boundary values from the fluid side (FluidSideCorrection.hpp): B of the boundary
+  // particles from their fluid neighbours, then (25) and (27) over fluid neighbours only.
   const Real nu = static_cast<Real>(settings_.nu);
   const Vec3<Real> g = settings_.gFluid.cast<Real>();
+  const ParticleRange boundary = all; // the cell order of the step: every kind is checked
   parallel::fill(exec_, boundaryFellBack_.view(), std::int32_t(0));
-  wallPressure<Real>(exec_, kernel_, nv, fields,
-                     WallPressureInputs<Real>{c.kind, c.normal, c.rho, c.p, lapU_.cview(), {}, nu, g}, all,
+  parallel::fill(exec_, boundaryBFellBack_.view(), std::int32_t(0));
+  fluidSideCorrection<Real>(exec_, kernel_, nv, volume_.cview(), c.kind,
+                            static_cast<Real>(settings_.correction.minEigenRatioB), boundary,
+                            FluidSideCorrectionOutput<Real>{bBoundary_.view(), boundaryBFellBack_.view()});
+  const OperatorFields<Real> boundaryFields{volume_.cview(), bBoundary_.cview(), bhat_.cview()};
+  wallPressure<Real>(exec_, kernel_, nv, boundaryFields,
+                     WallPressureInputs<Real>{c.kind, c.normal, c.rho, c.p, lapU_.cview(), {}, nu, g}, boundary,
                      WallPressureOutput<Real>{pNew_.view(), boundaryFellBack_.view()});
-  symmetryBoundary<Real>(exec_, kernel_, nv, fields, SymmetryBoundaryInputs<Real>{c.kind, c.normal, c.p, c.velocity},
-                         all, SymmetryBoundaryOutput<Real>{pNew_.view(), uNew_.view(), boundaryFellBack_.view()});
+  symmetryBoundary<Real>(exec_, kernel_, nv, boundaryFields,
+                         SymmetryBoundaryInputs<Real>{c.kind, c.normal, c.p, c.velocity}, boundary,
+                         SymmetryBoundaryOutput<Real>{pNew_.view(), uNew_.view(), boundaryFellBack_.view()});
   parallel::parallelFor(exec_, n,
                         ApplyBoundaryValues<Real>{c.kind, pNew_.cview(), uNew_.cview(), eos_, v.p, v.rho, v.velocity});
-  boundaryFallbacks_ = parallel::reduceSum<Index>(exec_, n, CountInt{boundaryFellBack_.cview()}, ws_);
+  boundaryFallbacks_ = parallel::reduceSum<Index>(exec_, n, CountInt{boundaryFellBack_.cview()}, ws_) +
+                       parallel::reduceSum<Index>(exec_, n, CountInt{boundaryBFellBack_.cview()}, ws_);
 
   correctedGradient<Real>(exec_, kernel_, nv, fields, c.p, all, gradP_.view());
   parallel::parallelFor(exec_, n, PressureAcceleration<Real>{gradP_.cview(), c.rho, accel_.view()});

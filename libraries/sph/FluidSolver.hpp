@@ -17,9 +17,10 @@
 // One evaluation of F (evaluateRates), at the state the store holds:
 //   V = m / rho for all; the correction pass B (10), Bhat (11), recomputed at EVERY stage
 //   because the volumes change with rho (positions do not); grad^c u (Mat3) and
-//   lap^c u for all; boundary values, a Jacobi sweep from the current neighbour values:
+//   lap^c u for all; boundary values from the current fluid values:
 //   wall and solid-surface p by (25), symmetry p and u by (27), boundary rho from the
-//   inverse of (4) (their volumes enter the next stage); grad^c p and a = grad^c p / rho
+//   inverse of (4) (their volumes enter the next stage), all from the FLUID neighbours with a
+//   fluid-side B (FluidSideCorrection.hpp); grad^c p and a = grad^c p / rho
 //   for all; then for the fluid d rho/dt by (14) (Gamma = 0: (12)) and du/dt by (13).
 // Boundary velocities of walls are what the store holds (0 or the lid velocity, from the
 // time folder); the solver never changes them.
@@ -90,8 +91,8 @@ private:
   Array<Real> volume_, rho0_, drhodt_, pNew_;
   Array<Vec3<Real>> u0_, dudt_, lapU_, gradP_, accel_, uNew_, shift_;
   Array<Mat3<Real>> gradU_;
-  Array<SymTensor3<Real>> b_, bhat_;
-  Array<std::int32_t> flags_, boundaryFellBack_, intervened_;
+  Array<SymTensor3<Real>> b_, bhat_, bBoundary_; // bBoundary_: fluid-side B of the boundary
+  Array<std::int32_t> flags_, boundaryFellBack_, boundaryBFellBack_, intervened_;
   CorrectionFallbacks fallbacks_{};
   Index boundaryFallbacks_ = 0;
   long long guardInterventions_ = 0;

@@ -4,8 +4,9 @@
 //   f_i = ( n.sum_j V_j f_j B_i grad W_ij - df/dn ) / ( n.sum_j V_j B_i grad W_ij ),
 // i.e. n . grad^c f_i = df/dn solved for f_i. Here df/dn = 0 for p and for every
 // component of u; the normal component of the resulting u is then removed (u.n = 0),
-// which leaves the tangential components with zero normal derivative. Sums run over all
-// neighbours with their CURRENT values (Jacobi: results go to separate arrays). Where the
+// which leaves the tangential components with zero normal derivative. Sums run over the
+// FLUID neighbours only, with `fields.b` the fluid-side B of the boundary particles
+// (FluidSideCorrection.hpp says why); results go to separate arrays. Where the
 // denominator is degenerate (no fluid along the normal) the particle keeps its values and
 // is flagged, as in WallPressure.hpp.
 #include "parallel/Exec.hpp"
@@ -56,7 +57,7 @@ template <class Real, SphKernel K> struct SymmetryBoundaryEvaluator {
   }
   GCSPH_HD void pair(Accumulator& acc, Index, Index j, const Vec3<Real>& rij, Real r) const
   {
-    if (!acc.active)
+    if (!acc.active || in.kind[j] != particles::ParticleKind::fluid)
       return;
     const Real dw = kernel.dwdr(r);
     const Real vj = fields.volumes[j];
@@ -88,6 +89,7 @@ template <class Real, SphKernel K> struct SymmetryBoundaryEvaluator {
 };
 
 // (27) for the symmetry particles of `range`; other particles are untouched.
+// fields.b: the fluid-side B (fluidSideCorrection) for those particles.
 template <class Real, SphKernel K, class NV>
 void symmetryBoundary(const parallel::Exec& exec, const K& kernel, const NV& nv, const OperatorFields<Real>& fields,
                       const SymmetryBoundaryInputs<Real>& in, ParticleRange range,

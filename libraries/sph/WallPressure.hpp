@@ -3,9 +3,11 @@
 //   p_i = ( n.sum_j V_j (p_j/rho_j) B_i grad W_ij - n.(nu lap^c u)_i - n.g_fluid + n.(du/dt)_i )
 //         / ( n.sum_j (V_j/rho_j) B_i grad W_ij ),
 // the momentum equation projected on the wall normal n_i, with grad p / rho discretised as
-// sum_j V_j (p_j - p_i) / rho_j B_i grad W_ij. Sums run over all neighbours (fluid and
-// boundary); p_j are the CURRENT values (a Jacobi sweep: the result is written to a
-// separate array, so the pass reads no value it writes). (du/dt)_i is the wall's own
+// sum_j V_j (p_j - p_i) / rho_j B_i grad W_ij. Sums run over the FLUID neighbours only, and
+// `fields.b` must then be the fluid-side B of the boundary particles (FluidSideCorrection.hpp,
+// which says why: summed over boundary neighbours too, the boundary values form a coupled
+// system whose one-sweep Jacobi iteration diverged at an edge of the cavity). The result is
+// written to a separate array: the pass reads no value it writes. (du/dt)_i is the wall's own
 // acceleration: 0 for a fixed or uniformly moving wall (an empty span), (33) on a solid.
 // Fallback: where the denominator is not clearly positive (a boundary particle that sees
 // no fluid along its normal) the particle keeps its current pressure; such particles are
@@ -62,7 +64,7 @@ template <class Real, SphKernel K> struct WallPressureEvaluator {
   GCSPH_HD Accumulator begin(Index i) const { return Accumulator{{}, {}, Real(0), handles(in.kind[i])}; }
   GCSPH_HD void pair(Accumulator& acc, Index, Index j, const Vec3<Real>& rij, Real r) const
   {
-    if (!acc.active)
+    if (!acc.active || in.kind[j] != particles::ParticleKind::fluid)
       return;
     const Real dw = kernel.dwdr(r);
     const Real w = fields.volumes[j] / in.rho[j];
@@ -92,6 +94,7 @@ template <class Real, SphKernel K> struct WallPressureEvaluator {
 };
 
 // (25) for the wall and solid-surface particles of `range`; other particles are untouched.
+// fields.b: the fluid-side B (fluidSideCorrection) for those particles.
 template <class Real, SphKernel K, class NV>
 void wallPressure(const parallel::Exec& exec, const K& kernel, const NV& nv, const OperatorFields<Real>& fields,
                   const WallPressureInputs<Real>& in, ParticleRange range, const WallPressureOutput<Real>& out)

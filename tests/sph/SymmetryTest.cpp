@@ -33,7 +33,7 @@ struct Symmetry : ::testing::Test {
   void sweep()
   {
     const auto c = pp.store.cview();
-    sph::symmetryBoundary<double>(parallel::Exec::cpu(), pp.kernel, pp.nv, pp.fields(),
+    sph::symmetryBoundary<double>(parallel::Exec::cpu(), pp.kernel, pp.nv, pp.boundaryFields(),
                                   {c.kind, c.normal, c.p, c.velocity}, sph::ParticleRange::all(n),
                                   {pOut.view(), uOut.view(), fell.view()});
   }
@@ -61,8 +61,7 @@ TEST_F(Symmetry, ReproducesFieldsWithZeroNormalDerivative)
 {
   auto v = pp.store.view();
   for (Index i = 0; i < n; ++i) {
-    // Wrong values on the symmetry particles: (27) must not read them back (its weights
-    // on in-plane neighbours vanish for the exact corrected gradient).
+    // Wrong values on the symmetry particles: (27) reads the fluid neighbours only.
     v.p[i] = v.kind[i] == particles::ParticleKind::symmetry ? 0.0 : pressure(v.position[i]);
     v.velocity[i] = v.kind[i] == particles::ParticleKind::symmetry ? Vec3d{} : velocity(v.position[i]);
   }
@@ -78,8 +77,8 @@ TEST_F(Symmetry, ReproducesFieldsWithZeroNormalDerivative)
     worstU = std::max(worstU, norm(uOut.view()[i] - velocity(v.position[i])));
   }
   EXPECT_GE(checked, 18); // 3 x 3 sites on each of the two planes
-  EXPECT_LT(worstP, 1e-3) << "p values ~100";
-  EXPECT_LT(worstU, 1e-5) << "u values ~1";
+  EXPECT_LT(worstP, 1e-10) << "p values ~100";
+  EXPECT_LT(worstU, 1e-12) << "u values ~1";
 }
 
 TEST_F(Symmetry, RemovesTheNormalVelocity)

@@ -1,8 +1,8 @@
 // The wall pressure (25): a fluid at rest under a body force in a closed box has the
 // hydrostatic pressure p = rho0 g (H - y); the walls must reproduce it (and the fluid's
 // corrected pressure gradient must then be rho0 g), and give 0 for a fluid at rest
-// without body force. Starting from wrong wall pressures, Jacobi sweeps of (25) must
-// approach the hydrostatic wall pressure.
+// without body force. Wrong wall pressures must not matter: (25) is evaluated from the
+// fluid neighbours only, with the fluid-side B.
 #include "sph/WallPressure.hpp"
 
 #include "FluidStepTestSupport.hpp"
@@ -32,7 +32,7 @@ struct Hydrostatic : ::testing::Test {
   void sweep(Vec3d gFluid)
   {
     const auto c = pp.store.cview();
-    sph::wallPressure<double>(parallel::Exec::cpu(), pp.kernel, pp.nv, pp.fields(),
+    sph::wallPressure<double>(parallel::Exec::cpu(), pp.kernel, pp.nv, pp.boundaryFields(),
                               {c.kind, c.normal, c.rho, c.p, lapU.cview(), {}, 0.01, gFluid},
                               sph::ParticleRange::all(n), {pOut.view(), fell.view()});
   }
@@ -88,26 +88,21 @@ TEST_F(Hydrostatic, FluidAtRestWithoutBodyForceGivesZero)
   }
 }
 
-TEST_F(Hydrostatic, JacobiSweepsApproachTheHydrostaticWallPressure)
+TEST_F(Hydrostatic, WallValuesDependOnTheFluidOnly)
 {
+  // Wrong (and wildly varying) wall pressures must not enter (25): one evaluation gives
+  // the hydrostatic wall pressure whatever the walls held (FluidSideCorrection.hpp: a
+  // coupled one-sweep Jacobi iteration of the boundary values diverged in the cavity).
   auto v = pp.store.view();
   for (Index i = 0; i < n; ++i)
-    v.p[i] = v.kind[i] == particles::ParticleKind::fluid ? exact(v.position[i]) : 0.0;
-  const auto wallError = [&] {
-    double worst = 0;
-    for (Index i = 0; i < n; ++i)
-      if (v.kind[i] == particles::ParticleKind::wall)
-        worst = std::max(worst, std::abs(v.p[i] - exact(v.position[i])));
-    return worst;
-  };
-  const double before = wallError();
-  for (int k = 0; k < 30; ++k) {
-    sweep({0, -g, 0});
-    for (Index i = 0; i < n; ++i)
-      if (v.kind[i] == particles::ParticleKind::wall)
-        v.p[i] = pOut.view()[i];
-  }
-  const double after = wallError();
-  EXPECT_GT(before, 0.5 * rho0 * g * H);
-  EXPECT_LT(after, 1e-3 * before) << "wall error before " << before << ", after 30 sweeps " << after;
+    v.p[i] = v.kind[i] == particles::ParticleKind::fluid ? exact(v.position[i]) : 1e5 * std::sin(7.0 * i);
+  double before = 0, after = 0;
+  sweep({0, -g, 0});
+  for (Index i = 0; i < n; ++i)
+    if (v.kind[i] == particles::ParticleKind::wall) {
+      before = std::max(before, std::abs(v.p[i] - exact(v.position[i])));
+      after = std::max(after, std::abs(pOut.view()[i] - exact(v.position[i])));
+    }
+  EXPECT_GT(before, 1e4);
+  EXPECT_LT(after, 1e-9 * rho0 * g * H) << "wall error after one evaluation " << after;
 }
