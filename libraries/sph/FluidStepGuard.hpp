@@ -1,8 +1,19 @@
 #pragma once
 // The penetration guard of a step (NUMERICS.md 2.5: "fluid particles must never end up
 // inside a wall"): after the position update and the shifting, a fluid particle that has
-// reached or crossed a non-periodic face of the domain box is put back on the fluid side,
-// `inset` (delta0/4) inside, and the velocity component normal to that face is removed.
+// come closer than `clearance` (delta0/4 in FluidSolver) to a non-periodic face of the
+// domain box, or crossed it, is put back at that clearance, and an inward velocity
+// component normal to that face is removed (an outward one is kept).
+//
+// Why a clearance and not only crossings: with one layer of boundary particles nothing in
+// the scheme pushes a fluid particle away from a wall. Its corrected divergence (12) sees a
+// one-sided support, so a particle moving towards the wall faster than its neighbours gets
+// div u > 0 (sum_j V_j grad W_ij points into the fluid), expands, and its low pressure is
+// mirrored onto the wall by (25), which pulls it further in. In the cavity at delta0 = 0.05
+// this ran away within 0.1 s at the upper corners (rho/rho0 -> 0.9, then NaN); particles
+// that got within ~delta0/10 of the wall blew up in a single step. The fluid lattice starts
+// delta0/2 from the walls; the guard acts at half that distance.
+//
 // Each intervention is flagged (intervened[i] = number of faces that acted) so that the
 // caller counts them and reports them; they are never silent. On periodic axes the
 // position is wrapped into the box instead (PeriodicBox::wrap), which is no intervention.
@@ -19,7 +30,7 @@ namespace gcsph::sph {
 template <class Real> struct FluidStepGuard {
   parallel::Span<const particles::ParticleKind> kind;
   PeriodicBox<Real> box; // non-periodic axes are walls (or symmetry planes) on both faces
-  Real inset;
+  Real clearance; // distance from the faces below which the guard acts
   parallel::Span<Vec3<Real>> position;
   parallel::Span<Vec3<Real>> velocity;
   parallel::Span<std::int32_t> intervened;
@@ -35,13 +46,15 @@ template <class Real> struct FluidStepGuard {
           continue;
         const Real lo = box.lower[a];
         const Real hi = box.lower[a] + box.length[a];
-        if (x[a] <= lo) {
-          x[a] = lo + inset;
-          u[a] = Real(0);
+        if (x[a] < lo + clearance) {
+          x[a] = lo + clearance;
+          if (u[a] < Real(0))
+            u[a] = Real(0);
           ++count;
-        } else if (x[a] >= hi) {
-          x[a] = hi - inset;
-          u[a] = Real(0);
+        } else if (x[a] > hi - clearance) {
+          x[a] = hi - clearance;
+          if (u[a] > Real(0))
+            u[a] = Real(0);
           ++count;
         }
       }
