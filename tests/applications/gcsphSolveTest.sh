@@ -82,5 +82,26 @@ echo "endTmie 1;" >> "$work/typo/system/controlDict"
 [ $rc -ne 0 ] && grep -q "endTmie" "$work/typo/log"; check "unknown controlDict key is an error" $?
 "$solve" -case "$work/nonexistent" > "$work/log" 2>&1; [ $? -ne 0 ]; check "missing case is an error" $?
 
+# constant/g: the body force reaches the fluid only with applyToFluid yes.
+gDict() { # dir, entries
+    printf 'FoamFile { version 2.0; format ascii; class dictionary; object g; }\n%s\n' "$2" > "$1/constant/g"
+}
+newCase "$work/gOff"
+gDict "$work/gOff" "g (0 -9.81 0);"
+"$solve" -case "$work/gOff" > "$work/gOff/log" 2>&1; check "constant/g without applyToFluid runs" $?
+grep -q "Settings of constant/g" "$work/gOff/log" && grep -q "applyToFluid  false  (default)" "$work/gOff/log"
+check "constant/g settings logged, applyToFluid off by default" $?
+newCase "$work/gOn"
+gDict "$work/gOn" "g (0 -9.81 0); applyToFluid yes;"
+"$solve" -case "$work/gOn" > "$work/gOn/log" 2>&1; check "constant/g with applyToFluid runs" $?
+! diff -q "$work/gOff/0.01/lagrangian/fluid/U" "$work/gOn/0.01/lagrangian/fluid/U" > /dev/null
+check "applyToFluid yes changes the flow" $?
+diff -q "$work/gOff/0.01/lagrangian/fluid/U" "$work/one/0.01/lagrangian/fluid/U" > /dev/null
+check "applyToFluid no leaves the flow as without constant/g" $?
+newCase "$work/gBad"
+gDict "$work/gBad" "applyToFluid yes;"
+"$solve" -case "$work/gBad" > "$work/gBad/log" 2>&1; rc=$?
+[ $rc -ne 0 ] && grep -q "constant/g" "$work/gBad/log" && grep -q "'g'" "$work/gBad/log"; check "constant/g without g is an error naming the file" $?
+
 if [ $fails -ne 0 ]; then echo "$fails check(s) failed"; exit 1; fi
 echo "all checks passed"

@@ -5,6 +5,7 @@
 #include "sph/TimeStepControl.hpp"
 
 #include <cmath>
+#include <filesystem>
 
 namespace gcsph::solve {
 
@@ -14,7 +15,10 @@ CaseDictionaries CaseDictionaries::read(const core::CaseDirectory& caseDir)
                           core::Dictionary::read(caseDir.systemPath("sphSchemes")),
                           core::Dictionary::read(caseDir.constantPath("transportProperties")),
                           core::Dictionary::read(caseDir.constantPath("boundaryConditions")),
-                          core::Dictionary::read(caseDir.systemPath("particleDict"))};
+                          core::Dictionary::read(caseDir.systemPath("particleDict")),
+                          std::filesystem::exists(caseDir.constantPath("g"))
+                              ? std::optional<core::Dictionary>(core::Dictionary::read(caseDir.constantPath("g")))
+                              : std::nullopt};
 }
 
 namespace {
@@ -100,7 +104,7 @@ SolveControl readSolveControl(const CaseDictionaries& d)
   c.fluid.correction.minPivotRatioBhat = s.getOrDefault<double>("minPivotRatioBhat", 1e-5);
 
   const core::Dictionary& t = d.transportProperties;
-  t.checkKeys({"rho0", "nu", "cs", "gamma", "gFluid"});
+  t.checkKeys({"rho0", "nu", "cs", "gamma"});
   c.fluid.rho0 = t.get<double>("rho0");
   positive(t, "rho0", c.fluid.rho0);
   c.fluid.nu = t.get<double>("nu");
@@ -109,7 +113,17 @@ SolveControl readSolveControl(const CaseDictionaries& d)
   positive(t, "cs", c.fluid.cs);
   c.fluid.gamma = t.getOrDefault<double>("gamma", 7.0);
   positive(t, "gamma", c.fluid.gamma);
-  c.fluid.gFluid = vec(t.getOrDefault<std::array<double, 3>>("gFluid", {0.0, 0.0, 0.0}));
+  if (d.g) {
+    // constant/g: the gravitational acceleration; on the fluid only with applyToFluid
+    // (NUMERICS.md: the paper never applies it to the fluid; the solids get it through (28)).
+    d.g->checkKeys({"g", "applyToFluid"});
+    const Vec3d g = vec(d.g->get<std::array<double, 3>>("g"));
+    for (int a = 0; a < 3; ++a)
+      if (!std::isfinite(g[a]))
+        throw core::FatalIOError(d.g->findEntry("g")->where, "g must be finite", "g");
+    if (d.g->getOrDefault<bool>("applyToFluid", false))
+      c.fluid.gFluid = g;
+  }
 
   c.domain = geometry::readBoxDomain(d.particleDict, d.boundaryConditions);
   c.fluid.delta0 = d.particleDict.get<double>("delta0");

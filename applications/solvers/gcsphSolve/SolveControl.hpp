@@ -20,7 +20,9 @@
 //   (the solver has only the corrected scheme: "no" is an error); massCorrection { Gamma (1) }
 //   shifting { beta (0.01) }; courantFactor (0.1); expectedMaxSpeed [m/s] (required with
 //   deltaT auto); minEigenRatioB (1e-3), minPivotRatioBhat (1e-5): correction fallbacks
-// constant/transportProperties: rho0, nu, cs (required), gamma (7), gFluid (0 0 0) [m/s^2]
+// constant/transportProperties: rho0, nu, cs (required), gamma (7)
+// constant/g (optional): g (x y z) [m/s^2] (required in the file), applyToFluid (no): the
+//   body force on the fluid of (13) and (25) is g only with applyToFluid yes
 // system/particleDict: delta0, domain (with constant/boundaryConditions: the box faces)
 #include "core/CaseDirectory.hpp"
 #include "core/Dictionary.hpp"
@@ -28,6 +30,7 @@
 #include "geometry/BoxDomain.hpp"
 #include "sph/FluidSolverSettings.hpp"
 
+#include <optional>
 #include <string>
 
 namespace gcsph::solve {
@@ -51,6 +54,7 @@ struct SolveControl {
 
 struct CaseDictionaries {
   core::Dictionary controlDict, sphSchemes, transportProperties, boundaryConditions, particleDict;
+  std::optional<core::Dictionary> g; // constant/g, when the case has one
   static CaseDictionaries read(const core::CaseDirectory& caseDir);
 };
 

@@ -231,6 +231,8 @@ int run(int argc, char* argv[])
   log.settings("Settings of constant/transportProperties", dicts.transportProperties.settingsUsed());
   log.settings("Settings of constant/boundaryConditions", dicts.boundaryConditions.settingsUsed());
   log.settings("Settings of system/particleDict", dicts.particleDict.settingsUsed());
+  if (dicts.g)
+    log.settings("Settings of constant/g", dicts.g->settingsUsed());
   log.info(std::string("deltaT ") + (control.autoDeltaT ? "auto, (24): " : "") + num(control.fluid.dt, 10) +
            " s; precision " + (control.doublePrecision ? "double" : "float") + "; back-end " +
            std::string(parallel::backendName(exec.backend)) + "; starting from time " + start.name);
