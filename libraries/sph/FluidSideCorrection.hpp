@@ -67,9 +67,9 @@ template <class Real, SphKernel K> struct FluidSideCorrectionEvaluator {
 
 // B from the fluid side for the boundary particles of `range`.
 template <class Real, SphKernel K, class NV>
-void fluidSideCorrection(const parallel::Exec& exec, const K& kernel, const NV& nv,
-                         parallel::Span<const Real> volumes, parallel::Span<const particles::ParticleKind> kind,
-                         Real minEigenRatio, ParticleRange range, const FluidSideCorrectionOutput<Real>& out)
+void fluidSideCorrection(const parallel::Exec& exec, const K& kernel, const NV& nv, parallel::Span<const Real> volumes,
+                         parallel::Span<const particles::ParticleKind> kind, Real minEigenRatio, ParticleRange range,
+                         const FluidSideCorrectionOutput<Real>& out)
 {
   runPairPass(exec, nv, range, FluidSideCorrectionEvaluator<Real, K>{kernel, volumes, kind, minEigenRatio, out});
 }

@@ -30,7 +30,7 @@ namespace gcsph::sph {
 template <class Real> struct FluidStepGuard {
   parallel::Span<const particles::ParticleKind> kind;
   PeriodicBox<Real> box; // non-periodic axes are walls (or symmetry planes) on both faces
-  Real clearance; // distance from the faces below which the guard acts
+  Real clearance;        // distance from the faces below which the guard acts
   parallel::Span<Vec3<Real>> position;
   parallel::Span<Vec3<Real>> velocity;
   parallel::Span<std::int32_t> intervened;

@@ -55,8 +55,8 @@ std::vector<std::int32_t> runGuard(GuardCase& c)
 TEST(FluidStepGuard, PutsParticlesBackAtTheClearanceAndCountsThem)
 {
   GuardCase c;
-  c.kind = {ParticleKind::fluid, ParticleKind::fluid, ParticleKind::fluid, ParticleKind::fluid,
-            ParticleKind::fluid, ParticleKind::wall};
+  c.kind = {ParticleKind::fluid, ParticleKind::fluid, ParticleKind::fluid,
+            ParticleKind::fluid, ParticleKind::fluid, ParticleKind::wall};
   c.x = {{0.01, 0.5, 0.5},    // 0: inside the clearance of xMin, moving in
          {-0.2, 0.5, 0.5},    // 1: across xMin
          {0.5, 0.99, 0.5},    // 2: inside the clearance of yMax, moving out of it

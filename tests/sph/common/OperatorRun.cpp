@@ -9,6 +9,7 @@
 #include "sph/CorrectedVectorGradient.hpp"
 #include "sph/CorrectedVectorLaplacian.hpp"
 #include "sph/Divergence.hpp"
+#include "sph/QuadraticInterpolation.hpp"
 #include "sph/Interpolation.hpp"
 #include "sph/MorrisLaplacian.hpp"
 #include "sph/QuinticKernel.hpp"
@@ -115,7 +116,7 @@ OperatorResults<Real> runOperators(const ParticleSet& set, parallel::Backend bac
 
 template <class Real>
 InterpolationResults<Real> runInterpolation(const ParticleSet& set, parallel::Backend backend, const FieldInput& field,
-                                            const std::vector<Vec3d>& points, double h)
+                                            const std::vector<Vec3d>& points, double h, bool secondOrder)
 {
   const sph::QuinticKernel<Real> kernel(static_cast<Real>(h));
   DeviceState<Real> s(set, backend, field, static_cast<double>(kernel.supportRadius()));
@@ -127,8 +128,16 @@ InterpolationResults<Real> runInterpolation(const ParticleSet& set, parallel::Ba
   DeviceArray<Vec3<Real>> p(backend, castVec<Real>(points));
   DeviceArray<Real> values(backend, static_cast<Index>(points.size()));
   InterpolationResults<Real> r;
-  r.unsupported = sph::correctedInterpolation<Real>(s.exec, kernel, s.nv, s.v.cview(), s.f.cview(), grad.cview(),
-                                                    p.cview(), values.view(), s.ws);
+  if (secondOrder) {
+    DeviceArray<std::int32_t> status(backend, static_cast<Index>(points.size()));
+    const sph::QuadraticInterpolationCounts c = sph::quadraticInterpolation<Real>(
+        s.exec, kernel, s.nv, s.v.cview(), s.f.cview(), grad.cview(), p.cview(), values.view(), status.view(), s.ws);
+    r.unsupported = c.unsupported;
+    r.firstOrder = c.fellBack;
+  } else {
+    r.unsupported = sph::correctedInterpolation<Real>(s.exec, kernel, s.nv, s.v.cview(), s.f.cview(), grad.cview(),
+                                                      p.cview(), values.view(), s.ws);
+  }
   r.values = values.toHost();
   return r;
 }
@@ -138,8 +147,8 @@ template OperatorResults<float> runOperators<float>(const ParticleSet&, parallel
 template OperatorResults<double> runOperators<double>(const ParticleSet&, parallel::Backend, const FieldInput&, double,
                                                       TestKernel);
 template InterpolationResults<float> runInterpolation<float>(const ParticleSet&, parallel::Backend, const FieldInput&,
-                                                             const std::vector<Vec3d>&, double);
+                                                             const std::vector<Vec3d>&, double, bool);
 template InterpolationResults<double> runInterpolation<double>(const ParticleSet&, parallel::Backend,
-                                                               const FieldInput&, const std::vector<Vec3d>&, double);
+                                                               const FieldInput&, const std::vector<Vec3d>&, double, bool);
 
 }  // namespace gcsph::test

@@ -45,12 +45,15 @@ template <class Real>
 struct InterpolationResults {
   std::vector<Real> values;
   Index unsupported = 0;
+  Index firstOrder = 0; // second order: points that fell back to the first-order value
 };
 
 // Corrections and gradients on ALL particles of the set, then the corrected interpolation
 // of field.f to the points.
 template <class Real>
+// secondOrder: the quadratic fit of sph/QuadraticInterpolation.hpp instead of the
+// first-order corrected interpolation.
 InterpolationResults<Real> runInterpolation(const ParticleSet& set, parallel::Backend backend, const FieldInput& field,
-                                            const std::vector<Vec3d>& points, double h);
+                                            const std::vector<Vec3d>& points, double h, bool secondOrder = false);
 
 }  // namespace gcsph::test

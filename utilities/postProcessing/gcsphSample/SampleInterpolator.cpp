@@ -5,7 +5,7 @@
 #include "sph/CellWalkView.hpp"
 #include "sph/CorrectedGradient.hpp"
 #include "sph/CorrectionTensors.hpp"
-#include "sph/Interpolation.hpp"
+#include "sph/QuadraticInterpolation.hpp"
 #include "sph/NeighbourSearch.hpp"
 #include "sph/QuinticKernel.hpp"
 
@@ -22,6 +22,7 @@ struct SampleInterpolator::Impl {
   parallel::DeviceArray<std::int32_t> flags;
   sph::CorrectionFallbacks fallbacks;
   mutable parallel::Workspace ws;
+  mutable std::int64_t lastFirstOrder = 0; // of the last interpolate()
 
   Impl(const parallel::Exec& e, const sph::PeriodicBox<double>& box, double R)
       : exec(e), kernel(R / sph::QuinticKernel<double>::kappa), search(e, box, R), ws(e.backend)
@@ -67,6 +68,11 @@ std::int64_t SampleInterpolator::fallbacks() const
   return impl_->fallbacks.b;
 }
 
+std::int64_t SampleInterpolator::firstOrderPoints() const
+{
+  return impl_->lastFirstOrder;
+}
+
 std::vector<double> SampleInterpolator::interpolate(const std::vector<double>& values,
                                                     const std::vector<Point>& points) const
 {
@@ -80,11 +86,14 @@ std::vector<double> SampleInterpolator::interpolate(const std::vector<double>& v
   const parallel::DeviceArray<Vec3<double>> at(m.exec.backend, xp);
   parallel::DeviceArray<Vec3<double>> grad(m.exec.backend, n);
   parallel::DeviceArray<double> out(m.exec.backend, static_cast<Index>(points.size()));
+  parallel::DeviceArray<std::int32_t> status(m.exec.backend, static_cast<Index>(points.size()));
   const auto walk = m.search.cellWalk(m.positions.view());
   const sph::OperatorFields<double> fields{m.volumes.view(), m.b.view(), m.bhat.view()};
+  // The gradient only serves the first-order fallback of ill-conditioned points.
   sph::correctedGradient<double>(m.exec, m.kernel, walk, fields, f.view(), sph::ParticleRange::all(n), grad.view());
-  sph::correctedInterpolation<double>(m.exec, m.kernel, walk, m.volumes.view(), f.view(), grad.view(), at.view(),
-                                      out.view(), m.ws);
+  const sph::QuadraticInterpolationCounts counts = sph::quadraticInterpolation<double>(
+      m.exec, m.kernel, walk, m.volumes.view(), f.view(), grad.view(), at.view(), out.view(), status.view(), m.ws);
+  m.lastFirstOrder = counts.fellBack;
   parallel::synchronize(m.exec);
   return out.toHost();
 }

@@ -35,8 +35,13 @@ public:
   std::int64_t fallbacks() const;
 
   // The field `values` (one per particle, in the constructor's order) interpolated at
-  // `points`: NaN at a point with no particle within the support.
+  // `points` by the second-order fit of sph/QuadraticInterpolation.hpp (exact for quadratic
+  // fields): NaN at a point with no particle within the support.
   std::vector<double> interpolate(const std::vector<double>& values, const std::vector<Point>& points) const;
+
+  // Points of the last interpolate() whose quadratic fit was ill-conditioned and that got
+  // the first-order corrected interpolation instead.
+  std::int64_t firstOrderPoints() const;
 
 private:
   struct Impl;

@@ -1,6 +1,7 @@
 // gcsphSample: fields of the particles along the lines and at the points of
 // system/sampleDict (io/SampleSet.hpp), for each selected time (default: the latest), by
-// corrected SPH interpolation from all particles, fluid and boundary (SampleInterpolator).
+// second-order (quadratic least-squares) SPH interpolation from all particles, fluid and
+// boundary (SampleInterpolator, sph/QuadraticInterpolation.hpp).
 // Writes postProcessing/sample/<time>/<set>.xy (io/Table.hpp):
 //   # gcsphSample time 0.5 line uVertical
 //   # distance x y z Ux Uy Uz p
@@ -123,6 +124,11 @@ int sampleTime(const core::CaseDirectory& caseDir, const core::CaseDirectory::Ti
       const FieldComponents& fc = it->second;
       for (std::size_t c = 0; c < fc.names.size(); ++c) {
         const std::vector<double> v = interpolator.interpolate(fc.values[c], set.points);
+        if (interpolator.firstOrderPoints() > 0 && c == 0)
+          log.warning("sample set '" + set.name + "', field " + field + ": " +
+                      std::to_string(interpolator.firstOrderPoints()) +
+                      " points have too few or degenerate neighbours for the quadratic fit and got the first-order "
+                      "interpolation (exact for linear fields only)");
         t.columns.push_back(fc.names[c]);
         std::vector<std::size_t> unsupported;
         for (std::size_t k = 0; k < v.size(); ++k) {
@@ -158,8 +164,8 @@ int run(int argc, char* argv[])
   common.backend = true;
   common.threads = true;
   core::CommandLine cl("gcsphSample",
-                       "Samples particle fields along the lines and at the points of system/sampleDict by corrected "
-                       "SPH interpolation; writes postProcessing/sample/<time>/<set>.xy (default: the latest time).",
+                       "Samples particle fields along the lines and at the points of system/sampleDict by a "
+                       "second-order SPH fit (exact for quadratic fields); writes postProcessing/sample/<time>/<set>.xy (default: the latest time).",
                        common);
   core::po::options_description own("gcsphSample options");
   own.add_options()("dict", core::po::value<std::string>()->default_value("system/sampleDict"),
