@@ -19,7 +19,7 @@ setKey() { # file key value
 newCase() { # dir
     rm -rf "$1"; cp -r "$src/tutorials/cavity" "$1"
     sed -i 's/^delta0 .*/delta0      0.05;/' "$1/system/particleDict"
-    # Gamma 10: with the tutorial's 1 this coarse cavity goes unstable near step 95.
+    # Gamma 10, 20 steps: far from the coarse cavity's instability (tutorials/cavity/README.md).
     sed -i 's/Gamma .*/Gamma 10;/' "$1/system/sphSchemes"
     local cd="$1/system/controlDict"
     setKey "$cd" deltaT 0.0005; setKey "$cd" endTime 0.01; setKey "$cd" writeControl timeStep
