@@ -116,6 +116,14 @@ template <class Real> struct Severity {
   }
 };
 
+// Boundary particles: 2 where p from (25)/(27) is at or below the cavitation limit
+// -rho0 cs^2 / gamma of (4), whose inverse has no density there (NaN); 0 otherwise.
+template <class Real> struct BoundaryCavitation {
+  parallel::Span<const Real> p;
+  double pMin;
+  GCSPH_HD double operator()(Index i) const { return static_cast<double>(p[i]) <= pMin ? 2.0 : 0.0; }
+};
+
 template <class T>
 void copyArray(const parallel::Exec& exec, parallel::DeviceArray<T>& dst, const parallel::DeviceArray<T>& src)
 {
@@ -284,6 +292,29 @@ template <class Real> void FluidSolver<Real>::step()
 template <class Real> std::optional<FluidSolverInstability> FluidSolver<Real>::checkStability()
 {
   const auto c = store_.cview();
+  // Boundary particles first: a wall pressure past the cavitation limit of (4) gives the
+  // wall a NaN density that reaches the fluid within the step; name the cause, not where the
+  // NaN went. (Their density range is not checked: it follows their pressure.)
+  const Index n = store_.size();
+  const double pMin = -settings_.rho0 * settings_.cs * settings_.cs / settings_.gamma;
+  const parallel::Span<const Real> pBoundary{c.p.data() + nFluid_, n - nFluid_};
+  if (n > nFluid_ && parallel::reduceMax<double>(exec_, n - nFluid_, BoundaryCavitation<Real>{pBoundary, pMin}, ws_) > 1.0) {
+    const Store host(store_, parallel::Backend::cpu);
+    const auto h = host.cview();
+    Index wi = nFluid_;
+    for (Index i = nFluid_; i < n; ++i)
+      if (static_cast<double>(h.p[i]) < static_cast<double>(h.p[wi]))
+        wi = i;
+    FluidSolverInstability r;
+    r.reason = "cavitation";
+    r.kind = "boundary";
+    r.particle = wi;
+    r.value = static_cast<double>(h.p[wi]);
+    r.x = static_cast<double>(h.position[wi].x);
+    r.y = static_cast<double>(h.position[wi].y);
+    r.z = static_cast<double>(h.position[wi].z);
+    return r;
+  }
   const Severity<Real> sev{
       c.rho, c.p, c.velocity, c.position, 1.0 / settings_.rho0, 1.0 / settings_.densityLimit, 1.0 / settings_.cs};
   const double worst = parallel::reduceMax<double>(exec_, nFluid_, sev, ws_);

@@ -59,8 +59,10 @@ public:
   // non-periodic axis despite the guard (cannot happen with finite positions) or became NaN.
   void step();
 
-  // The instability stop (NUMERICS.md, Diagnostics): NaN, |rho/rho0 - 1| > densityLimit
-  // or |u| > cs on a fluid particle. Empty when the state is good.
+  // The instability stop (NUMERICS.md, Diagnostics): a boundary particle whose pressure
+  // (25)/(27) is at or below the cavitation limit -rho0 cs^2/gamma of (4) (checked first:
+  // its density is then NaN and reaches the fluid within the step), or NaN,
+  // |rho/rho0 - 1| > densityLimit or |u| > cs on a fluid particle. Empty when the state is good.
   std::optional<FluidSolverInstability> checkStability();
 
   FluidSolverDiagnostics diagnostics();

@@ -19,9 +19,10 @@ struct FluidSolverDiagnostics {
 
 // A failed stability check: which particle, why, where.
 struct FluidSolverInstability {
-  std::string reason;  // "NaN", "density", "speed"
-  Index particle = -1; // index in the store at the time of the check
-  double value = 0;    // the offending |rho/rho0 - 1| or |u|
+  std::string reason;      // "NaN", "density", "speed" (fluid); "cavitation" (boundary)
+  std::string kind = "fluid"; // "fluid" or "boundary": the particle named
+  Index particle = -1;     // index in the store at the time of the check
+  double value = 0;        // the offending |rho/rho0 - 1|, |u| or boundary p [Pa]
   double x = 0, y = 0, z = 0;
 };
 

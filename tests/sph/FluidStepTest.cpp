@@ -1,7 +1,8 @@
 // Whole steps of FluidSolver on every back-end (CUDA cases skip without a device):
 // a fluid at rest stays at rest; a hydrostatic box under a body force stays (nearly) at
 // rest; the cavity at delta0 = 0.05 (20 x 20 x 2) runs 200 steps stably and the lid
-// drives a flow of the right sign; a run split in two equals one run bit for bit.
+// drives a flow of the right sign; a run split in two equals one run bit for bit; a
+// boundary pressure past the cavitation limit of (4) stops the run naming that particle.
 #include "FluidStepTestSupport.hpp"
 #include "common/Backends.hpp"
 #include "sph/EquationOfState.hpp"
@@ -171,6 +172,35 @@ TEST_P(FluidStep, SplitRunEqualsOneRunBitwise)
   EXPECT_TRUE(same(ca.rho, cb.rho, a.size()));
   EXPECT_TRUE(same(ca.p, cb.p, a.size()));
   EXPECT_GT(maxFluidSpeed(a), 0.02) << "the lid must have set the fluid moving";
+}
+
+TEST_P(FluidStep, BoundaryPastTheCavitationLimitIsNamed)
+{
+  const geometry::BoxDomain d = test::boxDomain({0, 0, 0}, {0.6, 0.6, 0.6}, geometry::FaceCondition::noSlip);
+  sph::FluidSolverSettings s = test::solverSettings(d, 0.1);
+  s.dt = 1e-3;
+  test::Store store = test::boxStore(d, 0.1, s.rho0);
+  auto v = store.view();
+  Index wall = -1;
+  for (Index i = 0; i < store.size() && wall < 0; ++i)
+    if (v.kind[i] == particles::ParticleKind::wall)
+      wall = i;
+  ASSERT_GE(wall, 0);
+  const double pMin = -s.rho0 * s.cs * s.cs / s.gamma;
+  v.p[wall] = 1.01 * pMin;
+  const Vec3d x = v.position[wall];
+  {
+    sph::FluidSolver<double> solver(exec(), s, store);
+    const auto bad = solver.checkStability();
+    ASSERT_TRUE(bad.has_value());
+    EXPECT_EQ(bad->reason, "cavitation");
+    EXPECT_EQ(bad->kind, "boundary");
+    EXPECT_DOUBLE_EQ(bad->value, 1.01 * pMin);
+    EXPECT_EQ((Vec3d{bad->x, bad->y, bad->z}), x);
+  }
+  v.p[wall] = 0.99 * pMin; // above the limit: no stop
+  sph::FluidSolver<double> solver(exec(), s, store);
+  EXPECT_FALSE(solver.checkStability().has_value());
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, FluidStep, ::testing::ValuesIn(test::allBackends()), test::backendParamName);

@@ -119,9 +119,14 @@ public:
       const double t = start_.value + static_cast<double>(step) * dt;
       if (const auto bad = solver_.checkStability()) {
         std::ostringstream os;
-        os << "the simulation went unstable at step " << step << ", time " << num(t, 10) << ": fluid particle "
-           << bad->particle << " at (" << bad->x << " " << bad->y << " " << bad->z << ") has ";
-        if (bad->reason == "NaN")
+        os << "the simulation went unstable at step " << step << ", time " << num(t, 10) << ": " << bad->kind
+           << " particle " << bad->particle << " at (" << bad->x << " " << bad->y << " " << bad->z << ") has ";
+        if (bad->reason == "cavitation")
+          os << "p = " << bad->value << " Pa from the boundary condition (25)/(27), at or below the cavitation "
+             << "limit -rho0 cs^2/gamma = "
+             << -control_.fluid.rho0 * control_.fluid.cs * control_.fluid.cs / control_.fluid.gamma
+             << " Pa of the equation of state (4), which has no density there";
+        else if (bad->reason == "NaN")
           os << "a NaN in its state";
         else if (bad->reason == "density")
           os << "|rho/rho0 - 1| = " << bad->value << " > maxDensityVariation " << control_.fluid.densityLimit;
