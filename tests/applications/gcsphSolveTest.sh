@@ -67,12 +67,13 @@ grep -q "Stop requested" "$work/sig/log"; check "SIGTERM: message" $?
 latest=$(ls "$work/sig" | grep -E '^[0-9.e-]+$' | sort -g | tail -1)
 [ "$latest" != "0" ] && [ -f "$work/sig/$latest/lagrangian/fluid/positions" ]; check "SIGTERM: time $latest written" $?
 
-# Instability: a speed of sound below the lid speed (|u| > cs) must stop the run.
+# Instability: a speed of sound below the lid speed must stop the run (cavitation of a
+# wall, or |u| > cs in the fluid), naming the particle.
 newCase "$work/bad"
 sed -i 's/^cs .*/cs 0.5;/' "$work/bad/constant/transportProperties"
 setKey "$work/bad/system/controlDict" endTime 1
 "$solve" -case "$work/bad" > "$work/bad/log" 2>&1; rc=$?
-[ $rc -ne 0 ] && grep -q "went unstable at step" "$work/bad/log" && grep -q "fluid particle" "$work/bad/log"; check "instability: message and exit 1" $?
+[ $rc -ne 0 ] && grep -q "went unstable at step" "$work/bad/log" && grep -qE "(fluid|boundary) particle [0-9]+ at" "$work/bad/log"; check "instability: message and exit 1" $?
 [ -z "$(ls -A "$work/bad" | grep -E '^\.')" ] && [ -f "$work/bad/0/lagrangian/fluid/positions" ]; check "instability: time 0 intact, no temporary left" $?
 
 # Bad input.
