@@ -17,9 +17,11 @@ template <class Real> struct EquationOfState {
   Real gamma = Real(7);   // exponent
 
   GCSPH_HD Real pressure(Real rho) const { return rho0 * cs * cs / gamma * (std::pow(rho / rho0, gamma) - Real(1)); }
-  // The inverse of pressure(). A pressure below -rho0 cs^2 / gamma (the tensile limit,
-  // where the base of the power turns negative) has no density: it is clamped to the
-  // limit (rho -> 0) rather than giving NaN; the instability check then stops the run.
+  // The tensile limit -rho0 cs^2 / gamma: the pressure of rho = 0.
+  GCSPH_HD Real tensileLimit() const { return -rho0 * cs * cs / gamma; }
+  // The inverse of pressure(). A pressure below tensileLimit() (where the base of the power
+  // turns negative) has no density: it is clamped to the limit (rho -> 0) rather than
+  // giving NaN; the instability check (FluidSolver::checkStability) then stops the run.
   GCSPH_HD Real density(Real p) const
   {
     const Real base = Real(1) + gamma * p / (rho0 * cs * cs);

@@ -11,7 +11,6 @@
 #include "sph/CorrectedGradient.hpp"
 #include "sph/CorrectedVectorGradient.hpp"
 #include "sph/CorrectedVectorLaplacian.hpp"
-#include "sph/FluidSideCorrection.hpp"
 #include "sph/FluidStepGuard.hpp"
 #include "sph/MomentumRate.hpp"
 #include "sph/PredictorCorrector.hpp"
@@ -116,8 +115,8 @@ template <class Real> struct Severity {
   }
 };
 
-// Boundary particles: 2 where p from (25)/(27) is at or below the cavitation limit
-// -rho0 cs^2 / gamma of (4), whose inverse has no density there (NaN); 0 otherwise.
+// Boundary particles: 2 where p from (25)/(27) is at or below the tensile limit of (4)
+// (EquationOfState::tensileLimit), where the inverse of (4) clamps rho to 0; 0 otherwise.
 template <class Real> struct BoundaryCavitation {
   parallel::Span<const Real> p;
   double pMin;
@@ -179,9 +178,8 @@ FluidSolver<Real>::FluidSolver(const parallel::Exec& exec, const FluidSolverSett
     *a = Array<Vec3<Real>>(exec_.backend, n);
   gradU_ = Array<Mat3<Real>>(exec_.backend, n);
   b_ = Array<SymTensor3<Real>>(exec_.backend, n);
-  bBoundary_ = Array<SymTensor3<Real>>(exec_.backend, n);
   bhat_ = Array<SymTensor3<Real>>(exec_.backend, n);
-  for (auto* a : {&flags_, &boundaryFellBack_, &boundaryBFellBack_, &intervened_})
+  for (auto* a : {&flags_, &boundaryFellBack_, &intervened_})
     *a = Array<std::int32_t>(exec_.backend, n);
   permutation_ = Array<Index>(exec_.backend, n);
   keys_ = Array<std::uint32_t>(exec_.backend, n);
@@ -215,27 +213,21 @@ template <class Real> void FluidSolver<Real>::evaluateRates(const CsrNeighbourVi
   correctedVectorGradient<Real>(exec_, kernel_, nv, fields, c.velocity, all, gradU_.view());
   correctedVectorLaplacian<Real>(exec_, kernel_, nv, fields, c.velocity, gradU_.cview(), all, lapU_.view());
 
-  // Boundary values from the fluid side (FluidSideCorrection.hpp): B of the boundary
-  // particles from their fluid neighbours, then (25) and (27) over fluid neighbours only.
+  // Boundary values from the fluid side (FluidSideCorrection.hpp): (25) and (27) over fluid
+  // neighbours only, each pass accumulating the fluid-side B it needs.
   const Real nu = static_cast<Real>(settings_.nu);
   const Vec3<Real> g = settings_.gFluid.cast<Real>();
-  const ParticleRange boundary = all; // the cell order of the step: every kind is checked
+  const Real minEigenRatioB = static_cast<Real>(settings_.correction.minEigenRatioB);
   parallel::fill(exec_, boundaryFellBack_.view(), std::int32_t(0));
-  parallel::fill(exec_, boundaryBFellBack_.view(), std::int32_t(0));
-  fluidSideCorrection<Real>(exec_, kernel_, nv, volume_.cview(), c.kind,
-                            static_cast<Real>(settings_.correction.minEigenRatioB), boundary,
-                            FluidSideCorrectionOutput<Real>{bBoundary_.view(), boundaryBFellBack_.view()});
-  const OperatorFields<Real> boundaryFields{volume_.cview(), bBoundary_.cview(), bhat_.cview()};
-  wallPressure<Real>(exec_, kernel_, nv, boundaryFields,
-                     WallPressureInputs<Real>{c.kind, c.normal, c.rho, c.p, lapU_.cview(), {}, nu, g}, boundary,
-                     WallPressureOutput<Real>{pNew_.view(), boundaryFellBack_.view()});
-  symmetryBoundary<Real>(exec_, kernel_, nv, boundaryFields,
-                         SymmetryBoundaryInputs<Real>{c.kind, c.normal, c.p, c.velocity}, boundary,
+  wallPressure<Real>(exec_, kernel_, nv, volume_.cview(),
+                     WallPressureInputs<Real>{c.kind, c.normal, c.rho, c.p, lapU_.cview(), {}, nu, g, minEigenRatioB},
+                     all, WallPressureOutput<Real>{pNew_.view(), boundaryFellBack_.view()});
+  symmetryBoundary<Real>(exec_, kernel_, nv, volume_.cview(),
+                         SymmetryBoundaryInputs<Real>{c.kind, c.normal, c.p, c.velocity, minEigenRatioB}, all,
                          SymmetryBoundaryOutput<Real>{pNew_.view(), uNew_.view(), boundaryFellBack_.view()});
   parallel::parallelFor(exec_, n,
                         ApplyBoundaryValues<Real>{c.kind, pNew_.cview(), uNew_.cview(), eos_, v.p, v.rho, v.velocity});
-  boundaryFallbacks_ = parallel::reduceSum<Index>(exec_, n, CountInt{boundaryFellBack_.cview()}, ws_) +
-                       parallel::reduceSum<Index>(exec_, n, CountInt{boundaryBFellBack_.cview()}, ws_);
+  boundaryFallbacks_ = parallel::reduceSum<Index>(exec_, n, CountInt{boundaryFellBack_.cview()}, ws_);
 
   correctedGradient<Real>(exec_, kernel_, nv, fields, c.p, all, gradP_.view());
   parallel::parallelFor(exec_, n, PressureAcceleration<Real>{gradP_.cview(), c.rho, accel_.view()});
@@ -292,11 +284,12 @@ template <class Real> void FluidSolver<Real>::step()
 template <class Real> std::optional<FluidSolverInstability> FluidSolver<Real>::checkStability()
 {
   const auto c = store_.cview();
-  // Boundary particles first: a wall pressure past the cavitation limit of (4) gives the
-  // wall a NaN density that reaches the fluid within the step; name the cause, not where the
-  // NaN went. (Their density range is not checked: it follows their pressure.)
+  // Boundary particles first: a wall pressure past the tensile limit of (4) gives the wall
+  // rho = 0, hence an infinite volume m / rho, and the NaN that follows reaches the fluid
+  // within the step; name the cause, not where the NaN went. (Their density range is not
+  // checked: it follows their pressure.)
   const Index n = store_.size();
-  const double pMin = -settings_.rho0 * settings_.cs * settings_.cs / settings_.gamma;
+  const double pMin = static_cast<double>(eos_.tensileLimit());
   const parallel::Span<const Real> pBoundary{c.p.data() + nFluid_, n - nFluid_};
   if (n > nFluid_ && parallel::reduceMax<double>(exec_, n - nFluid_, BoundaryCavitation<Real>{pBoundary, pMin}, ws_) > 1.0) {
     const Store host(store_, parallel::Backend::cpu);

@@ -20,7 +20,7 @@
 //   lap^c u for all; boundary values from the current fluid values:
 //   wall and solid-surface p by (25), symmetry p and u by (27), boundary rho from the
 //   inverse of (4) (their volumes enter the next stage), all from the FLUID neighbours with a
-//   fluid-side B (FluidSideCorrection.hpp); grad^c p and a = grad^c p / rho
+//   fluid-side B accumulated in those passes (FluidSideCorrection.hpp); grad^c p and a = grad^c p / rho
 //   for all; then for the fluid d rho/dt by (14) (Gamma = 0: (12)) and du/dt by (13).
 // Boundary velocities of walls are what the store holds (0 or the lid velocity, from the
 // time folder); the solver never changes them.
@@ -60,8 +60,8 @@ public:
   void step();
 
   // The instability stop (NUMERICS.md, Diagnostics): a boundary particle whose pressure
-  // (25)/(27) is at or below the cavitation limit -rho0 cs^2/gamma of (4) (checked first:
-  // its density is then NaN and reaches the fluid within the step), or NaN,
+  // (25)/(27) is at or below the tensile limit -rho0 cs^2/gamma of (4) (checked first: its
+  // density is then 0, its volume infinite, and NaN reaches the fluid within the step), or NaN,
   // |rho/rho0 - 1| > densityLimit or |u| > cs on a fluid particle. Empty when the state is good.
   std::optional<FluidSolverInstability> checkStability();
 
@@ -93,8 +93,8 @@ private:
   Array<Real> volume_, rho0_, drhodt_, pNew_;
   Array<Vec3<Real>> u0_, dudt_, lapU_, gradP_, accel_, uNew_, shift_;
   Array<Mat3<Real>> gradU_;
-  Array<SymTensor3<Real>> b_, bhat_, bBoundary_; // bBoundary_: fluid-side B of the boundary
-  Array<std::int32_t> flags_, boundaryFellBack_, boundaryBFellBack_, intervened_;
+  Array<SymTensor3<Real>> b_, bhat_;
+  Array<std::int32_t> flags_, boundaryFellBack_, intervened_;
   CorrectionFallbacks fallbacks_{};
   Index boundaryFallbacks_ = 0;
   long long guardInterventions_ = 0;

@@ -5,7 +5,7 @@
 // i.e. n . grad^c f_i = df/dn solved for f_i. Here df/dn = 0 for p and for every
 // component of u; the normal component of the resulting u is then removed (u.n = 0),
 // which leaves the tangential components with zero normal derivative. Sums run over the
-// FLUID neighbours only, with `fields.b` the fluid-side B of the boundary particles
+// FLUID neighbours only, with the fluid-side B accumulated in the same pass
 // (FluidSideCorrection.hpp says why); results go to separate arrays. Where the
 // denominator is degenerate (no fluid along the normal) the particle keeps its values and
 // is flagged, as in WallPressure.hpp.
@@ -15,7 +15,7 @@
 #include "particles/ParticleKind.hpp"
 #include "sph/KernelConcept.hpp"
 #include "sph/Mat3.hpp"
-#include "sph/OperatorFields.hpp"
+#include "sph/FluidSideCorrection.hpp"
 #include "sph/PairPass.hpp"
 #include "sph/WallPressure.hpp"
 
@@ -28,12 +28,13 @@ template <class Real> struct SymmetryBoundaryInputs {
   parallel::Span<const Vec3<Real>> normal{};
   parallel::Span<const Real> p{};
   parallel::Span<const Vec3<Real>> u{};
+  Real minEigenRatioB = Real(1e-3); // fallback of the fluid-side B (CorrectionSettings)
 };
 
 template <class Real> struct SymmetryBoundaryOutput {
   parallel::Span<Real> p{};       // written for symmetry particles
   parallel::Span<Vec3<Real>> u{}; // written for symmetry particles
-  parallel::Span<std::int32_t> fellBack{};
+  parallel::Span<std::int32_t> fellBack{}; // 1 where the denominator or B fell back, else 0
 };
 
 template <class Real, SphKernel K> struct SymmetryBoundaryEvaluator {
@@ -43,24 +44,26 @@ template <class Real, SphKernel K> struct SymmetryBoundaryEvaluator {
     Vec3<Real> sP; // sum_j V_j p_j grad W_ij
     Mat3<Real> sU; // sum_j V_j grad W_ij (x) u_j
     Real scale;    // sum_j V_j |grad W_ij|
+    FluidSideMoments<Real> side;
     bool active;
   };
 
   K kernel;
-  OperatorFields<Real> fields;
+  parallel::Span<const Real> volumes;
   SymmetryBoundaryInputs<Real> in;
   SymmetryBoundaryOutput<Real> out;
 
   GCSPH_HD Accumulator begin(Index i) const
   {
-    return Accumulator{{}, {}, Mat3<Real>{}, Real(0), in.kind[i] == particles::ParticleKind::symmetry};
+    return Accumulator{{}, {}, Mat3<Real>{}, Real(0), {}, in.kind[i] == particles::ParticleKind::symmetry};
   }
   GCSPH_HD void pair(Accumulator& acc, Index, Index j, const Vec3<Real>& rij, Real r) const
   {
     if (!acc.active || in.kind[j] != particles::ParticleKind::fluid)
       return;
     const Real dw = kernel.dwdr(r);
-    const Real vj = fields.volumes[j];
+    const Real vj = volumes[j];
+    acc.side.add(rij, r, dw, vj);
     const Vec3<Real> g = (vj * dw / r) * rij;
     acc.sV += g;
     acc.sP += in.p[j] * g;
@@ -72,7 +75,8 @@ template <class Real, SphKernel K> struct SymmetryBoundaryEvaluator {
     if (!acc.active)
       return;
     const Vec3<Real> n = in.normal[i];
-    const Vec3<Real> bn = fields.b[i] * n;
+    const GradientCorrectionResult<Real> b = acc.side.correction(in.minEigenRatioB);
+    const Vec3<Real> bn = b.b * n;
     const Real den = dot(bn, acc.sV);
     if (!(den > wallPressureMinDenominatorRatio<Real> * acc.scale)) {
       out.p[i] = in.p[i];
@@ -84,18 +88,18 @@ template <class Real, SphKernel K> struct SymmetryBoundaryEvaluator {
     out.p[i] = dot(bn, acc.sP) * invDen;
     const Vec3<Real> u = transposeTimes(acc.sU, bn) * invDen; // u_b = sum_a (B n)_a sU_ab / den
     out.u[i] = u - dot(u, n) * n;
-    out.fellBack[i] = 0;
+    out.fellBack[i] = b.fallback ? 1 : 0;
   }
 };
 
 // (27) for the symmetry particles of `range`; other particles are untouched.
-// fields.b: the fluid-side B (fluidSideCorrection) for those particles.
+// volumes: V = m / rho of every particle (only the fluid's are read).
 template <class Real, SphKernel K, class NV>
-void symmetryBoundary(const parallel::Exec& exec, const K& kernel, const NV& nv, const OperatorFields<Real>& fields,
+void symmetryBoundary(const parallel::Exec& exec, const K& kernel, const NV& nv, parallel::Span<const Real> volumes,
                       const SymmetryBoundaryInputs<Real>& in, ParticleRange range,
                       const SymmetryBoundaryOutput<Real>& out)
 {
-  runPairPass(exec, nv, range, SymmetryBoundaryEvaluator<Real, K>{kernel, fields, in, out});
+  runPairPass(exec, nv, range, SymmetryBoundaryEvaluator<Real, K>{kernel, volumes, in, out});
 }
 
 } // namespace gcsph::sph

@@ -4,20 +4,21 @@
 //         / ( n.sum_j (V_j/rho_j) B_i grad W_ij ),
 // the momentum equation projected on the wall normal n_i, with grad p / rho discretised as
 // sum_j V_j (p_j - p_i) / rho_j B_i grad W_ij. Sums run over the FLUID neighbours only, and
-// `fields.b` must then be the fluid-side B of the boundary particles (FluidSideCorrection.hpp,
-// which says why: summed over boundary neighbours too, the boundary values form a coupled
-// system whose one-sweep Jacobi iteration diverged at an edge of the cavity). The result is
-// written to a separate array: the pass reads no value it writes. (du/dt)_i is the wall's own
+// B_i is the fluid-side B accumulated in the same pass (FluidSideCorrection.hpp, which says
+// why: summed over boundary neighbours too, the boundary values form a coupled system whose
+// one-sweep Jacobi iteration diverged at an edge of the cavity). The result is written to a
+// separate array: the pass reads no value it writes. (du/dt)_i is the wall's own
 // acceleration: 0 for a fixed or uniformly moving wall (an empty span), (33) on a solid.
 // Fallback: where the denominator is not clearly positive (a boundary particle that sees
-// no fluid along its normal) the particle keeps its current pressure; such particles are
-// counted by the caller through the `fellBack` flag.
+// no fluid along its normal) the particle keeps its current pressure; where the fluid-side
+// B falls back (gradientCorrection) its fallback B is used. Both are flagged (`fellBack`)
+// for the caller to count.
 #include "parallel/Exec.hpp"
 #include "parallel/Span.hpp"
 #include "parallel/Vec3.hpp"
 #include "particles/ParticleKind.hpp"
+#include "sph/FluidSideCorrection.hpp"
 #include "sph/KernelConcept.hpp"
-#include "sph/OperatorFields.hpp"
 #include "sph/PairPass.hpp"
 
 #include <cstdint>
@@ -33,11 +34,12 @@ template <class Real> struct WallPressureInputs {
   parallel::Span<const Vec3<Real>> wallAccel{}; // (du/dt)_i; empty: 0
   Real nu = Real(0);
   Vec3<Real> gFluid{};
+  Real minEigenRatioB = Real(1e-3); // fallback of the fluid-side B (CorrectionSettings)
 };
 
 template <class Real> struct WallPressureOutput {
   parallel::Span<Real> p{};                // written for wall and solid-surface particles
-  parallel::Span<std::int32_t> fellBack{}; // 1 where the denominator fell back, else 0
+  parallel::Span<std::int32_t> fellBack{}; // 1 where the denominator or B fell back, else 0
 };
 
 // Relative size below which the denominator of (25) is taken as degenerate.
@@ -49,11 +51,12 @@ template <class Real, SphKernel K> struct WallPressureEvaluator {
     Vec3<Real> num; // sum_j V_j p_j / rho_j grad W_ij
     Vec3<Real> den; // sum_j V_j / rho_j grad W_ij
     Real scale;     // sum_j V_j / rho_j |grad W_ij|
+    FluidSideMoments<Real> side;
     bool active;
   };
 
   K kernel;
-  OperatorFields<Real> fields;
+  parallel::Span<const Real> volumes;
   WallPressureInputs<Real> in;
   WallPressureOutput<Real> out;
 
@@ -61,13 +64,14 @@ template <class Real, SphKernel K> struct WallPressureEvaluator {
   {
     return k == particles::ParticleKind::wall || k == particles::ParticleKind::solidSurface;
   }
-  GCSPH_HD Accumulator begin(Index i) const { return Accumulator{{}, {}, Real(0), handles(in.kind[i])}; }
+  GCSPH_HD Accumulator begin(Index i) const { return Accumulator{{}, {}, Real(0), {}, handles(in.kind[i])}; }
   GCSPH_HD void pair(Accumulator& acc, Index, Index j, const Vec3<Real>& rij, Real r) const
   {
     if (!acc.active || in.kind[j] != particles::ParticleKind::fluid)
       return;
     const Real dw = kernel.dwdr(r);
-    const Real w = fields.volumes[j] / in.rho[j];
+    acc.side.add(rij, r, dw, volumes[j]);
+    const Real w = volumes[j] / in.rho[j];
     const Vec3<Real> gradW = (dw / r) * rij;
     acc.num += (w * in.p[j]) * gradW;
     acc.den += w * gradW;
@@ -78,7 +82,8 @@ template <class Real, SphKernel K> struct WallPressureEvaluator {
     if (!acc.active)
       return;
     const Vec3<Real> n = in.normal[i];
-    const Vec3<Real> bn = fields.b[i] * n; // n . B x = (B n) . x, B symmetric
+    const GradientCorrectionResult<Real> b = acc.side.correction(in.minEigenRatioB);
+    const Vec3<Real> bn = b.b * n; // n . B x = (B n) . x, B symmetric
     const Real den = dot(bn, acc.den);
     if (!(den > wallPressureMinDenominatorRatio<Real> * acc.scale)) {
       out.p[i] = in.p[i];
@@ -89,17 +94,17 @@ template <class Real, SphKernel K> struct WallPressureEvaluator {
     if (in.wallAccel.size() > 0)
       rhs += dot(n, in.wallAccel[i]);
     out.p[i] = rhs / den;
-    out.fellBack[i] = 0;
+    out.fellBack[i] = b.fallback ? 1 : 0;
   }
 };
 
 // (25) for the wall and solid-surface particles of `range`; other particles are untouched.
-// fields.b: the fluid-side B (fluidSideCorrection) for those particles.
+// volumes: V = m / rho of every particle (only the fluid's are read).
 template <class Real, SphKernel K, class NV>
-void wallPressure(const parallel::Exec& exec, const K& kernel, const NV& nv, const OperatorFields<Real>& fields,
+void wallPressure(const parallel::Exec& exec, const K& kernel, const NV& nv, parallel::Span<const Real> volumes,
                   const WallPressureInputs<Real>& in, ParticleRange range, const WallPressureOutput<Real>& out)
 {
-  runPairPass(exec, nv, range, WallPressureEvaluator<Real, K>{kernel, fields, in, out});
+  runPairPass(exec, nv, range, WallPressureEvaluator<Real, K>{kernel, volumes, in, out});
 }
 
 } // namespace gcsph::sph

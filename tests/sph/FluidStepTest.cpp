@@ -2,7 +2,7 @@
 // a fluid at rest stays at rest; a hydrostatic box under a body force stays (nearly) at
 // rest; the cavity at delta0 = 0.05 (20 x 20 x 2) runs 200 steps stably and the lid
 // drives a flow of the right sign; a run split in two equals one run bit for bit; a
-// boundary pressure past the cavitation limit of (4) stops the run naming that particle.
+// boundary pressure past the tensile limit of (4) stops the run naming that particle.
 #include "FluidStepTestSupport.hpp"
 #include "common/Backends.hpp"
 #include "sph/EquationOfState.hpp"

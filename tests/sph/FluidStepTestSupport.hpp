@@ -10,7 +10,6 @@
 #include "particles/ParticleStore.hpp"
 #include "sph/CorrectionTensors.hpp"
 #include "sph/CsrNeighbourView.hpp"
-#include "sph/FluidSideCorrection.hpp"
 #include "sph/FluidSolverSettings.hpp"
 #include "sph/NeighbourSearch.hpp"
 #include "sph/OperatorFields.hpp"
@@ -90,8 +89,8 @@ struct PreparedParticles {
   sph::CsrNeighbourView<double> nv{};
   sph::QuinticKernel<double> kernel;
   parallel::DeviceArray<double> volume;
-  parallel::DeviceArray<sph::SymTensor3<double>> b, bhat, bBoundary;
-  parallel::DeviceArray<std::int32_t> flags, boundaryFlags;
+  parallel::DeviceArray<sph::SymTensor3<double>> b, bhat;
+  parallel::DeviceArray<std::int32_t> flags;
   sph::CorrectionFallbacks fallbacks{};
 
   PreparedParticles(Store s, const sph::PeriodicBox<double>& box, double delta0)
@@ -125,15 +124,9 @@ struct PreparedParticles {
     fallbacks = sph::computeCorrectionTensors<double>(parallel::Exec::cpu(), kernel, nv, volume.cview(),
                                                       sph::ParticleRange::all(n), {b.view(), bhat.view(), flags.view()},
                                                       search->workspace());
-    bBoundary = parallel::DeviceArray<sph::SymTensor3<double>>(parallel::Backend::cpu, n);
-    boundaryFlags = parallel::DeviceArray<std::int32_t>(parallel::Backend::cpu, n);
-    sph::fluidSideCorrection<double>(parallel::Exec::cpu(), kernel, nv, volume.cview(), c.kind, 1e-3,
-                                     sph::ParticleRange::all(n), {bBoundary.view(), boundaryFlags.view()});
   }
 
   sph::OperatorFields<double> fields() const { return {volume.cview(), b.cview(), bhat.cview()}; }
-  // The fields of the boundary passes (25), (27): the fluid-side B of the boundary particles.
-  sph::OperatorFields<double> boundaryFields() const { return {volume.cview(), bBoundary.cview(), bhat.cview()}; }
 };
 
 } // namespace gcsph::test

@@ -33,7 +33,7 @@ struct Symmetry : ::testing::Test {
   void sweep()
   {
     const auto c = pp.store.cview();
-    sph::symmetryBoundary<double>(parallel::Exec::cpu(), pp.kernel, pp.nv, pp.boundaryFields(),
+    sph::symmetryBoundary<double>(parallel::Exec::cpu(), pp.kernel, pp.nv, pp.volume.cview(),
                                   {c.kind, c.normal, c.p, c.velocity}, sph::ParticleRange::all(n),
                                   {pOut.view(), uOut.view(), fell.view()});
   }

@@ -32,7 +32,7 @@ struct Hydrostatic : ::testing::Test {
   void sweep(Vec3d gFluid)
   {
     const auto c = pp.store.cview();
-    sph::wallPressure<double>(parallel::Exec::cpu(), pp.kernel, pp.nv, pp.boundaryFields(),
+    sph::wallPressure<double>(parallel::Exec::cpu(), pp.kernel, pp.nv, pp.volume.cview(),
                               {c.kind, c.normal, c.rho, c.p, lapU.cview(), {}, 0.01, gFluid},
                               sph::ParticleRange::all(n), {pOut.view(), fell.view()});
   }

@@ -122,9 +122,8 @@ public:
         os << "the simulation went unstable at step " << step << ", time " << num(t, 10) << ": " << bad->kind
            << " particle " << bad->particle << " at (" << bad->x << " " << bad->y << " " << bad->z << ") has ";
         if (bad->reason == "cavitation")
-          os << "p = " << bad->value << " Pa from the boundary condition (25)/(27), at or below the cavitation "
-             << "limit -rho0 cs^2/gamma = "
-             << -control_.fluid.rho0 * control_.fluid.cs * control_.fluid.cs / control_.fluid.gamma
+          os << "p = " << bad->value << " Pa from the boundary condition (25)/(27), at or below the tensile "
+             << "limit -rho0 cs^2/gamma = " << solver_.equationOfState().tensileLimit()
              << " Pa of the equation of state (4), which has no density there";
         else if (bad->reason == "NaN")
           os << "a NaN in its state";
