@@ -2,7 +2,8 @@
 // hydrostatic pressure p = rho0 g (H - y); the walls must reproduce it (and the fluid's
 // corrected pressure gradient must then be rho0 g), and give 0 for a fluid at rest
 // without body force. Wrong wall pressures must not matter: (25) is evaluated from the
-// fluid neighbours only, with the fluid-side B.
+// fluid neighbours only, with the fluid-side B; a wall without fluid support keeps its
+// pressure and is flagged.
 #include "sph/WallPressure.hpp"
 
 #include "FluidStepTestSupport.hpp"
@@ -105,4 +106,27 @@ TEST_F(Hydrostatic, WallValuesDependOnTheFluidOnly)
     }
   EXPECT_GT(before, 1e4);
   EXPECT_LT(after, 1e-9 * rho0 * g * H) << "wall error after one evaluation " << after;
+}
+
+TEST_F(Hydrostatic, WallWithoutFluidSupportKeepsItsPressureAndIsFlagged)
+{
+  // No fluid weight anywhere (fluid volumes 0): (25) has no denominator; every wall keeps
+  // its pressure and is flagged for the fallback count.
+  auto v = pp.store.view();
+  auto vol = pp.volume.view();
+  for (Index i = 0; i < n; ++i) {
+    v.p[i] = 123.0 + i;
+    if (v.kind[i] == particles::ParticleKind::fluid)
+      vol[i] = 0.0;
+  }
+  sweep({0, -g, 0});
+  Index walls = 0;
+  for (Index i = 0; i < n; ++i) {
+    if (v.kind[i] != particles::ParticleKind::wall)
+      continue;
+    ++walls;
+    ASSERT_EQ(fell.view()[i], 1) << i;
+    ASSERT_EQ(pOut.view()[i], 123.0 + i) << i;
+  }
+  EXPECT_GT(walls, 700);
 }
