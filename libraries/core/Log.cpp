@@ -13,7 +13,10 @@ Log::Log(LogLevel threshold) : Log(std::cout, threshold) {}
 void Log::info(std::string_view line)
 {
   if (threshold_ > LogLevel::info) return;
+  // Flushed: a solver's progress lines must reach a redirected log (`> log; tail -f log`)
+  // as they are written, not in 4 KiB blocks.
   *out_ << line << '\n';
+  out_->flush();
 }
 
 void Log::warning(std::string_view line)

@@ -220,7 +220,8 @@ template <class Real> void FluidSolver<Real>::evaluateRates(const CsrNeighbourVi
   const Real minEigenRatioB = static_cast<Real>(settings_.correction.minEigenRatioB);
   parallel::fill(exec_, boundaryFellBack_.view(), std::int32_t(0));
   wallPressure<Real>(exec_, kernel_, nv, volume_.cview(),
-                     WallPressureInputs<Real>{c.kind, c.normal, c.rho, c.p, lapU_.cview(), {}, nu, g, minEigenRatioB},
+                     WallPressureInputs<Real>{c.kind, c.normal, c.rho, c.p, lapU_.cview(), {}, nu, g, minEigenRatioB,
+                                              settings_.wallViscousTerm},
                      all, WallPressureOutput<Real>{pNew_.view(), boundaryFellBack_.view()});
   symmetryBoundary<Real>(exec_, kernel_, nv, volume_.cview(),
                          SymmetryBoundaryInputs<Real>{c.kind, c.normal, c.p, c.velocity, minEigenRatioB}, all,

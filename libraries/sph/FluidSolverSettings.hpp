@@ -3,6 +3,7 @@
 // by the application (gcsphSolve documents the keys and their defaults). SI units.
 #include "parallel/Vec3.hpp"
 #include "sph/CorrectionSettings.hpp"
+#include "sph/WallViscousTerm.hpp"
 
 #include <array>
 
@@ -23,6 +24,7 @@ struct FluidSolverSettings {
   double Gamma = 1;   // mass correction (14); 0: off
   double beta = 0.01; // shifting (17); 0: off
   double dt = 0;      // time step (24), fixed
+  WallViscousTerm wallViscousTerm = WallViscousTerm::boundary; // the viscous term of (25)
   // Domain box: walls on the non-periodic axes (the guard), minimum image on periodic ones.
   Vec3d lower{}, upper{};
   std::array<bool, 3> periodic{false, false, false};

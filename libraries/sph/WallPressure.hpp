@@ -20,6 +20,7 @@
 #include "sph/FluidSideCorrection.hpp"
 #include "sph/KernelConcept.hpp"
 #include "sph/PairPass.hpp"
+#include "sph/WallViscousTerm.hpp"
 
 #include <cstdint>
 
@@ -30,11 +31,12 @@ template <class Real> struct WallPressureInputs {
   parallel::Span<const Vec3<Real>> normal{}; // unit, into the fluid
   parallel::Span<const Real> rho{};
   parallel::Span<const Real> p{};
-  parallel::Span<const Vec3<Real>> lapU{};      // lap^c u of the boundary particle
+  parallel::Span<const Vec3<Real>> lapU{};      // lap^c u of every particle
   parallel::Span<const Vec3<Real>> wallAccel{}; // (du/dt)_i; empty: 0
   Real nu = Real(0);
   Vec3<Real> gFluid{};
   Real minEigenRatioB = Real(1e-3); // fallback of the fluid-side B (CorrectionSettings)
+  WallViscousTerm viscous = WallViscousTerm::boundary;
 };
 
 template <class Real> struct WallPressureOutput {
@@ -51,6 +53,8 @@ template <class Real, SphKernel K> struct WallPressureEvaluator {
     Vec3<Real> num; // sum_j V_j p_j / rho_j grad W_ij
     Vec3<Real> den; // sum_j V_j / rho_j grad W_ij
     Real scale;     // sum_j V_j / rho_j |grad W_ij|
+    Real lapN;      // sum_j V_j W_ij n_i.lap^c u_j (fluidMean)
+    Real wSum;      // sum_j V_j W_ij (fluidMean)
     FluidSideMoments<Real> side;
     bool active;
   };
@@ -64,8 +68,8 @@ template <class Real, SphKernel K> struct WallPressureEvaluator {
   {
     return k == particles::ParticleKind::wall || k == particles::ParticleKind::solidSurface;
   }
-  GCSPH_HD Accumulator begin(Index i) const { return Accumulator{{}, {}, Real(0), {}, handles(in.kind[i])}; }
-  GCSPH_HD void pair(Accumulator& acc, Index, Index j, const Vec3<Real>& rij, Real r) const
+  GCSPH_HD Accumulator begin(Index i) const { return Accumulator{{}, {}, Real(0), Real(0), Real(0), {}, handles(in.kind[i])}; }
+  GCSPH_HD void pair(Accumulator& acc, Index i, Index j, const Vec3<Real>& rij, Real r) const
   {
     if (!acc.active || in.kind[j] != particles::ParticleKind::fluid)
       return;
@@ -76,6 +80,11 @@ template <class Real, SphKernel K> struct WallPressureEvaluator {
     acc.num += (w * in.p[j]) * gradW;
     acc.den += w * gradW;
     acc.scale -= w * dw; // dw <= 0
+    if (in.viscous == WallViscousTerm::fluidMean) {
+      const Real vw = volumes[j] * kernel.w(r);
+      acc.lapN += vw * dot(in.normal[i], in.lapU[j]);
+      acc.wSum += vw;
+    }
   }
   GCSPH_HD void finish(Index i, const Accumulator& acc) const
   {
@@ -90,7 +99,12 @@ template <class Real, SphKernel K> struct WallPressureEvaluator {
       out.fellBack[i] = 1;
       return;
     }
-    Real rhs = dot(bn, acc.num) - in.nu * dot(n, in.lapU[i]) - dot(n, in.gFluid);
+    Real lapN = Real(0);
+    if (in.viscous == WallViscousTerm::boundary)
+      lapN = dot(n, in.lapU[i]);
+    else if (in.viscous == WallViscousTerm::fluidMean && acc.wSum > Real(0))
+      lapN = acc.lapN / acc.wSum;
+    Real rhs = dot(bn, acc.num) - in.nu * lapN - dot(n, in.gFluid);
     if (in.wallAccel.size() > 0)
       rhs += dot(n, in.wallAccel[i]);
     out.p[i] = rhs / den;

@@ -104,5 +104,18 @@ gDict "$work/gBad" "applyToFluid yes;"
 "$solve" -case "$work/gBad" > "$work/gBad/log" 2>&1; rc=$?
 [ $rc -ne 0 ] && grep -q "constant/g" "$work/gBad/log" && grep -q "'g'" "$work/gBad/log"; check "constant/g without g is an error naming the file" $?
 
+# sphSchemes wallViscousTerm: where the viscous term of (25) comes from.
+newCase "$work/visc"
+setKey "$work/visc/system/sphSchemes" wallViscousTerm fluidMean
+"$solve" -case "$work/visc" > "$work/visc/log" 2>&1; check "wallViscousTerm fluidMean runs" $?
+grep -qE "wallViscousTerm +fluidMean" "$work/visc/log"; check "wallViscousTerm logged" $?
+! diff -q "$work/visc/0.01/lagrangian/boundary/p" "$work/one/0.01/lagrangian/boundary/p" > /dev/null
+check "wallViscousTerm fluidMean changes the wall pressure" $?
+newCase "$work/viscBad"
+setKey "$work/viscBad/system/sphSchemes" wallViscousTerm fluid
+"$solve" -case "$work/viscBad" > "$work/viscBad/log" 2>&1; rc=$?
+[ $rc -ne 0 ] && grep -q "wallViscousTerm" "$work/viscBad/log" && grep -q "fluidMean" "$work/viscBad/log"
+check "unknown wallViscousTerm is an error listing the choices" $?
+
 if [ $fails -ne 0 ]; then echo "$fails check(s) failed"; exit 1; fi
 echo "all checks passed"

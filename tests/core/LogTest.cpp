@@ -19,6 +19,33 @@ TEST(Log, InfoAndWarningLines)
   EXPECT_EQ(log.warnings(), 1u);
 }
 
+// A stream buffer that only counts how often it is synchronised (flushed).
+class SyncCounter : public std::stringbuf {
+public:
+  int syncs = 0;
+
+protected:
+  int sync() override
+  {
+    ++syncs;
+    return std::stringbuf::sync();
+  }
+};
+
+TEST(Log, EveryLineIsFlushedForARedirectedLog)
+{
+  SyncCounter buffer;
+  std::ostream out(&buffer);
+  Log log(out);
+  log.info("Step 1/10");
+  EXPECT_EQ(buffer.syncs, 1);
+  log.warning("w");
+  EXPECT_EQ(buffer.syncs, 2);
+  log.info("Step 2/10");
+  EXPECT_EQ(buffer.syncs, 3);
+  EXPECT_EQ(buffer.str(), "Step 1/10\n--> gcsph warning: w\nStep 2/10\n");
+}
+
 TEST(Log, WarningThresholdDropsInfoButCountsWarnings)
 {
   std::ostringstream out;

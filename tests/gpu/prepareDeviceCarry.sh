@@ -10,9 +10,14 @@ cmake --preset cuda-device > /dev/null
 cmake --build --preset cuda-device -j "${GCSPH_JOBS:-2}"
 rm -rf .device-carry && mkdir -p .device-carry/bin .device-carry/lib
 build=build/cuda-device
-find "$build/tests" -type f -executable \( -name '*Test' -o -name '*Tests' -o -name '*Benchmark' -o -name 'deviceBandwidth' \) \
-    -exec cp {} .device-carry/bin/ \;
-cp "$build"/bin/* .device-carry/bin/
+# Only the executables with device code (a .nv_fatbin section): the host-only tests run in CI,
+# and the carry must stay under the device tool's 64 MiB. Post-processing runs here, not there.
+for f in $(find "$build/tests" -type f -executable \( -name '*Test' -o -name '*Tests' -o -name '*Benchmark' -o -name 'deviceBandwidth' \)); do
+    readelf -S "$f" | grep -q nv_fatbin && cp "$f" .device-carry/bin/
+done
+for app in gcsphSolve gcsphFillFluid gcsphDictionary gcsphCheckParticles; do
+    cp "$build/bin/$app" .device-carry/bin/
+done
 strip .device-carry/bin/*
 cp "$(g++ -print-file-name=libgomp.so.1)" .device-carry/lib/
 # Google Benchmark is a shared library in Debian; the GPU machine has none.

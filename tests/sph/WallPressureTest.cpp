@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <gtest/gtest.h>
+#include <vector>
 
 using namespace gcsph;
 
@@ -30,11 +31,11 @@ struct Hydrostatic : ::testing::Test {
 
   static double exact(const Vec3d& x) { return rho0 * g * (H - x.y); }
 
-  void sweep(Vec3d gFluid)
+  void sweep(Vec3d gFluid, sph::WallViscousTerm viscous = sph::WallViscousTerm::boundary)
   {
     const auto c = pp.store.cview();
     sph::wallPressure<double>(parallel::Exec::cpu(), pp.kernel, pp.nv, pp.volume.cview(),
-                              {c.kind, c.normal, c.rho, c.p, lapU.cview(), {}, 0.01, gFluid},
+                              {c.kind, c.normal, c.rho, c.p, lapU.cview(), {}, 0.01, gFluid, 1e-3, viscous},
                               sph::ParticleRange::all(n), {pOut.view(), fell.view()});
   }
 };
@@ -129,4 +130,37 @@ TEST_F(Hydrostatic, WallWithoutFluidSupportKeepsItsPressureAndIsFlagged)
     ASSERT_EQ(pOut.view()[i], 123.0 + i) << i;
   }
   EXPECT_GT(walls, 700);
+}
+
+TEST_F(Hydrostatic, ViscousTermFromTheWallTheFluidMeanOrNone)
+{
+  // Fluid at rest, no body force: (25) reduces to p_i = -nu n.L / den_i, L the viscous
+  // source. The walls hold lap u = c n_i (n.L = c from the wall itself), the fluid a constant
+  // b (its kernel-weighted mean is b exactly): the fluidMean pressure must be the boundary
+  // one scaled by (n_i.b) / c, and none must give 0.
+  const double c = 40.0;
+  const Vec3d b{1.0, -2.0, 3.0};
+  const auto cv = pp.store.cview();
+  auto lap = lapU.view();
+  for (Index i = 0; i < n; ++i)
+    lap[i] = cv.kind[i] == particles::ParticleKind::fluid ? b : c * cv.normal[i];
+  std::vector<double> fromWall(static_cast<std::size_t>(n));
+  sweep({0, 0, 0}, sph::WallViscousTerm::boundary);
+  for (Index i = 0; i < n; ++i)
+    fromWall[static_cast<std::size_t>(i)] = pOut.view()[i];
+  sweep({0, 0, 0}, sph::WallViscousTerm::fluidMean);
+  Index walls = 0;
+  for (Index i = 0; i < n; ++i) {
+    if (cv.kind[i] != particles::ParticleKind::wall)
+      continue;
+    ++walls;
+    const double w = fromWall[static_cast<std::size_t>(i)];
+    ASSERT_LT(w, 0.0) << "wall " << i << ": -nu c / den must be negative";
+    EXPECT_NEAR(pOut.view()[i], w * dot(cv.normal[i], b) / c, 1e-9 * std::abs(w)) << "wall " << i;
+  }
+  EXPECT_GT(walls, 700);
+  sweep({0, 0, 0}, sph::WallViscousTerm::none);
+  for (Index i = 0; i < n; ++i)
+    if (cv.kind[i] == particles::ParticleKind::wall)
+      ASSERT_EQ(pOut.view()[i], 0.0) << i;
 }

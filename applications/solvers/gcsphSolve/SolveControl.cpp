@@ -81,7 +81,7 @@ SolveControl readSolveControl(const CaseDictionaries& d)
 
   const core::Dictionary& s = d.sphSchemes;
   s.checkKeys({"kernel", "support", "gradientCorrection", "laplacianCorrection", "massCorrection", "shifting",
-               "courantFactor", "expectedMaxSpeed", "minEigenRatioB", "minPivotRatioBhat"});
+               "courantFactor", "expectedMaxSpeed", "minEigenRatioB", "minPivotRatioBhat", "wallViscousTerm"});
   s.getEnumOrDefault("kernel", {"quintic"}, "quintic");
   c.fluid.support = s.getOrDefault<double>("support", 3.0);
   positive(s, "support", c.fluid.support);
@@ -99,6 +99,12 @@ SolveControl readSolveControl(const CaseDictionaries& d)
                                      : s.getOrDefault<double>("shifting/beta", 0.01);
   if (s.found("shifting"))
     s.subDict("shifting").checkKeys({"beta"});
+  {
+    const std::string w = s.getEnumOrDefault("wallViscousTerm", {"boundary", "fluidMean", "none"}, "boundary");
+    c.fluid.wallViscousTerm = w == "boundary"    ? sph::WallViscousTerm::boundary
+                              : w == "fluidMean" ? sph::WallViscousTerm::fluidMean
+                                                 : sph::WallViscousTerm::none;
+  }
   const double courant = s.getOrDefault<double>("courantFactor", 0.1);
   c.fluid.correction.minEigenRatioB = s.getOrDefault<double>("minEigenRatioB", 1e-3);
   c.fluid.correction.minPivotRatioBhat = s.getOrDefault<double>("minPivotRatioBhat", 1e-5);
