@@ -1,3 +1,4 @@
 gcsph_add_library(geometry
   SOURCES BoxDomain.cpp BoxDomainReader.cpp BoxLattice.cpp
+          MassProperties.cpp Shape.cpp
   DEPENDS gcsph::core gcsph::parallel Eigen3::Eigen)

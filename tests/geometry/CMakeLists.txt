@@ -1,3 +1,4 @@
 gcsph_add_test(geometryTests
   SOURCES BoxLatticeTest.cpp
+          MassPropertiesTest.cpp
   DEPENDS gcsph::geometry)
