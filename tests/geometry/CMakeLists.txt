@@ -1,4 +1,4 @@
 gcsph_add_test(geometryTests
   SOURCES BoxLatticeTest.cpp
-          MassPropertiesTest.cpp
+          MassPropertiesTest.cpp PolygonClippingTest.cpp PolygonSamplingTest.cpp
   DEPENDS gcsph::geometry)
