@@ -1,4 +1,5 @@
 gcsph_add_test(geometryTests
   SOURCES BoxLatticeTest.cpp
           MassPropertiesTest.cpp PolygonClippingTest.cpp PolygonSamplingTest.cpp
+          PolyhedronMassPropertiesTest.cpp ConvexPolyhedronTest.cpp PolyhedronBuildersTest.cpp
   DEPENDS gcsph::geometry)
