@@ -1,5 +1,10 @@
 gcsph_add_test(geometryTests
   SOURCES BoxLatticeTest.cpp
-          MassPropertiesTest.cpp PolygonClippingTest.cpp PolygonSamplingTest.cpp
-          PolyhedronMassPropertiesTest.cpp ConvexPolyhedronTest.cpp PolyhedronBuildersTest.cpp
+          MassPropertiesTest.cpp
+          PolygonClippingTest.cpp
+          PolygonSamplingTest.cpp
+          PolyhedronMassPropertiesTest.cpp
+          ConvexPolyhedronTest.cpp
+          PolyhedronBuildersTest.cpp
+          SphereTest.cpp
   DEPENDS gcsph::geometry)
