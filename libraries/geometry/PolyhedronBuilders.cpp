@@ -75,18 +75,18 @@ ConvexPolyhedron regularPrism(int sides, double radius, double length, const Eig
   return regularPrism(sides, radius, length, pose);
 }
 
-ConvexPolyhedron cuboid(const Eigen::Vector3d& lengths, const Eigen::Isometry3d& pose)
+ConvexPolyhedron cuboid(const Eigen::Vector3d& lengths, const Eigen::Isometry3d& pose, std::string name)
 {
   requirePositive(lengths.x(), "x length", "cuboid");
   requirePositive(lengths.y(), "y length", "cuboid");
   requirePositive(lengths.z(), "z length", "cuboid");
   const double hx = 0.5 * lengths.x();
   const double hy = 0.5 * lengths.y();
-  return extrude({{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}}, lengths.z(), pose, "cuboid");
+  return extrude({{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}}, lengths.z(), pose, std::move(name));
 }
 
 ConvexPolyhedron trapezoidalPrism(double bottomWidth, double topWidth, double height, double length,
-                                  const Eigen::Isometry3d& pose)
+                                  const Eigen::Isometry3d& pose, std::string name)
 {
   const char* b = "trapezoidalPrism";
   if (!(bottomWidth >= 0.0 && topWidth >= 0.0 && bottomWidth + topWidth > 0.0) || !std::isfinite(bottomWidth) ||
@@ -103,7 +103,7 @@ ConvexPolyhedron trapezoidalPrism(double bottomWidth, double topWidth, double he
   if (ht > 0.0) base.emplace_back(ht, height);
   base.emplace_back(-ht, height);
   if (hb == 0.0) base.erase(base.begin());
-  return extrude(base, length, pose, "trapezoidal prism");
+  return extrude(base, length, pose, std::move(name));
 }
 
 }  // namespace gcsph::geometry
