@@ -7,4 +7,6 @@ gcsph_add_test(geometryTests
           ConvexPolyhedronTest.cpp
           PolyhedronBuildersTest.cpp
           SphereTest.cpp
+          CompoundShapeTest.cpp
+          CompoundBuildersTest.cpp
   DEPENDS gcsph::geometry)

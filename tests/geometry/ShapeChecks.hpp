@@ -3,6 +3,8 @@
 // normals are unit and point out of the solid (a step along n leaves it, a step against n
 // enters it), and their spacing is near delta0.
 #include "core/Error.hpp"
+#include "geometry/ConvexPolyhedron.hpp"
+#include "geometry/OrthonormalBasis.hpp"
 #include "geometry/Shape.hpp"
 
 #include <algorithm>
@@ -75,6 +77,65 @@ inline void expectSpacing(const SurfaceSamples& s, double delta0, double lo, dou
   const auto [mn, mx] = std::minmax_element(d.begin(), d.end());
   EXPECT_GE(*mn, lo * delta0) << "particles closer than " << lo << " delta0";
   EXPECT_LE(*mx, hi * delta0) << "a particle further than " << hi << " delta0 from all others";
+}
+
+// |signed distance| against the nearest of a dense sampling of the surface: the samples
+// lie on the surface, so none is nearer than the true distance, and the nearest is within
+// `spacing` of the closest surface point.
+inline void expectDistanceAgainstSamples(const Shape& shape, const SurfaceSamples& s, double spacing,
+                                         const std::vector<Eigen::Vector3d>& points)
+{
+  for (const auto& x : points) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const auto& p : s.position) nearest = std::min(nearest, (x - toEigen(p)).norm());
+    const double d = std::abs(shape.signedDistance(x));
+    EXPECT_LE(d, nearest + 1e-12 * spacing) << shape.describe() << " at " << x.transpose();
+    EXPECT_GE(d, nearest - spacing) << shape.describe() << " at " << x.transpose();
+  }
+}
+
+// Whether the line x = o + t d (any t) meets the convex polyhedron: the interval of t
+// inside every face plane is not empty.
+inline bool lineMeets(const ConvexPolyhedron& p, const Eigen::Vector3d& o, const Eigen::Vector3d& d)
+{
+  double lo = -std::numeric_limits<double>::infinity(), hi = -lo;
+  for (int f = 0; f < p.faceCount(); ++f) {
+    const double nd = p.faceNormal(f).dot(d);
+    const double gap = p.faceOffset(f) - p.faceNormal(f).dot(o);
+    if (std::abs(nd) < 1e-15) {
+      if (gap < 0.0) return false;
+    } else if (nd > 0.0) {
+      hi = std::min(hi, gap / nd);
+    } else {
+      lo = std::max(lo, gap / nd);
+    }
+  }
+  return lo <= hi;
+}
+
+// The shadow area of a union of convex parts along the unit direction d by casting an
+// n x n grid of lines across its bounding box (an independent check of projectedArea).
+inline double rasterShadowArea(const std::vector<ConvexPolyhedron>& parts, const Eigen::Vector3d& d, int n)
+{
+  const auto [e1, e2] = orthonormalBasis(d);
+  double lo1 = std::numeric_limits<double>::infinity(), hi1 = -lo1, lo2 = lo1, hi2 = -lo1;
+  for (const auto& p : parts)
+    for (const auto& v : p.vertices()) {
+      lo1 = std::min(lo1, v.dot(e1)), hi1 = std::max(hi1, v.dot(e1));
+      lo2 = std::min(lo2, v.dot(e2)), hi2 = std::max(hi2, v.dot(e2));
+    }
+  const double h1 = (hi1 - lo1) / n, h2 = (hi2 - lo2) / n;
+  long hits = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const Eigen::Vector3d o = (lo1 + (i + 0.5) * h1) * e1 + (lo2 + (j + 0.5) * h2) * e2;
+      for (const auto& p : parts)
+        if (lineMeets(p, o, d)) {
+          ++hits;
+          break;
+        }
+    }
+  return hits * h1 * h2;
 }
 
 }  // namespace gcsph::geometry::test
