@@ -20,17 +20,30 @@ void addCell(const Polygon& cell, const Eigen::Vector3d& normal, SurfaceSamples&
 
 }  // namespace
 
-void sampleQuadrilateral(const Polygon& q, const Eigen::Vector3d& normal, double delta0, SurfaceSamples& out)
+void sampleQuadrilateral(const Polygon& quad, const Eigen::Vector3d& normal, double delta0, SurfaceSamples& out)
 {
-  const int nu = cellsAlong(std::max((q[1] - q[0]).norm(), (q[2] - q[3]).norm()), delta0);
-  const int nv = cellsAlong(std::max((q[3] - q[0]).norm(), (q[2] - q[1]).norm()), delta0);
-  auto map = [&](int i, int j) {
-    const double u = static_cast<double>(i) / nu;
-    const double v = static_cast<double>(j) / nv;
+  // Rows run along the pair of opposite sides that differ more in length (for a
+  // trapezoid: along its parallel sides), so that counting the cells row by row keeps the
+  // spacing where the face narrows.
+  const double d01 = (quad[1] - quad[0]).norm(), d32 = (quad[2] - quad[3]).norm();
+  const double d03 = (quad[3] - quad[0]).norm(), d12 = (quad[2] - quad[1]).norm();
+  const bool turn = std::abs(d03 - d12) > std::abs(d01 - d32);
+  const Polygon q = turn ? Polygon{quad[1], quad[2], quad[3], quad[0]} : quad;
+  auto map = [&](double u, double v) {
     return Eigen::Vector3d((1 - u) * (1 - v) * q[0] + u * (1 - v) * q[1] + u * v * q[2] + (1 - u) * v * q[3]);
   };
-  for (int j = 0; j < nv; ++j)
-    for (int i = 0; i < nu; ++i) addCell({map(i, j), map(i + 1, j), map(i + 1, j + 1), map(i, j + 1)}, normal, out);
+  const int rows = cellsAlong(std::max((q[3] - q[0]).norm(), (q[2] - q[1]).norm()), delta0);
+  for (int j = 0; j < rows; ++j) {
+    const double v0 = static_cast<double>(j) / rows;
+    const double v1 = static_cast<double>(j + 1) / rows;
+    const double vm = 0.5 * (v0 + v1);
+    const int cells = cellsAlong((map(1.0, vm) - map(0.0, vm)).norm(), delta0);
+    for (int i = 0; i < cells; ++i) {
+      const double u0 = static_cast<double>(i) / cells;
+      const double u1 = static_cast<double>(i + 1) / cells;
+      addCell({map(u0, v0), map(u1, v0), map(u1, v1), map(u0, v1)}, normal, out);
+    }
+  }
 }
 
 void sampleByBands(const Polygon& p, const Eigen::Vector3d& normal, double delta0, SurfaceSamples& out)

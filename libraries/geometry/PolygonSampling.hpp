@@ -10,9 +10,12 @@
 namespace gcsph::geometry {
 
 // Quadrilateral p0 p1 p2 p3 (convex, counter-clockwise around the unit normal): the
-// bilinear map of the unit square, cut into nu x nv cells, nu = round(longer of edges
-// p0p1, p3p2 / delta0), nv likewise for p0p3, p1p2 (at least 1). The cells are the
-// quadrilaterals between the straight iso-lines of the map, so they tile the face.
+// bilinear map of the unit square, cut into rows along the pair of opposite sides whose
+// lengths differ more (p0p1 and p3p2 unless p0p3 and p1p2 differ more), as many rows as
+// round(longer of the other two sides / delta0), and each row into round(its mid-line
+// length / delta0) cells (at least 1). A rectangle gets the plain bilinear grid; a
+// trapezoid (the ring's caps) keeps its spacing where it narrows. The cells are the
+// quadrilaterals between straight iso-lines of the map, so they tile the face.
 void sampleQuadrilateral(const Polygon& quad, const Eigen::Vector3d& normal, double delta0, SurfaceSamples& out);
 
 // Any convex polygon: the fan of triangles from its centroid, meshed in bands parallel

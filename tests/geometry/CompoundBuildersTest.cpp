@@ -99,6 +99,7 @@ TEST(CompoundBuilders, RingOuterSurfaceAndSampling)
   const SurfaceSamples p = r.sampleSurface(2.5e-4);
   EXPECT_GT(p.size(), 0.7 * exact / (2.5e-4 * 2.5e-4));
   EXPECT_LT(p.size(), 1.4 * exact / (2.5e-4 * 2.5e-4));
+  expectSpacing(p, 2.5e-4, 0.45, 1.5);
 }
 
 TEST(CompoundBuilders, RingInsideAndDistances)
@@ -180,6 +181,7 @@ TEST(CompoundBuilders, CrossSurfaceDistancesAndShadows)
     const SurfaceSamples p = c.sampleSurface(delta0);
     EXPECT_NEAR(p.totalArea(), exact, 1e-12 * exact) << delta0;
     expectOnSurfaceAndOutward(c, p, delta0, 1e-15);
+    expectSpacing(p, delta0, 0.45, 1.5);
   }
   // From the centre the nearest outer surface is a re-entrant edge where an arm meets the
   // centre cuboid, at (+-wc/2, +-hc/2), not the shared faces wc/2 away.

@@ -61,6 +61,21 @@ TEST(PolygonSampling, TrapezoidAreasAreExact)
   for (const auto& x : s.position) EXPECT_TRUE(onPolygon(q, x));
 }
 
+TEST(PolygonSampling, TrapezoidRowsKeepTheSpacingWhereItNarrows)
+{
+  // Parallel sides 2 and 1: a fixed bilinear grid of 20 x 10 would put the particles of the
+  // short side 0.05 = delta0/2 apart; rows along the parallel sides keep about delta0. The
+  // same with the vertices listed from another corner (rows then along p1p2, p0p3).
+  const Polygon q{{0, 0, 0}, {2, 0, 0}, {1.5, 1, 0}, {0.5, 1, 0}};
+  const Polygon turned{q[1], q[2], q[3], q[0]};
+  for (const Polygon& p : {q, turned}) {
+    SurfaceSamples s;
+    sampleQuadrilateral(p, Eigen::Vector3d::UnitZ(), 0.1, s);
+    EXPECT_NEAR(s.totalArea(), 1.5, 1e-13);
+    expectSpacing(s, 0.1, 0.7, 1.3);
+  }
+}
+
 TEST(PolygonSampling, BandsTileRegularPolygonsAndTriangles)
 {
   for (int n : {3, 5, 6, 12}) {
