@@ -6,10 +6,11 @@
 
 namespace gcsph::geometry {
 
-// The separating axis test: two convex polyhedra are disjoint iff their projections on
-// some face normal of either, or on some cross product of an edge of each, overlap by
-// no more than tol. Returns the smallest overlap over those axes: <= tol means disjoint
-// or touching, larger is the depth by which they interpenetrate (at least).
+// The separating axis test: two convex polyhedra are disjoint (or touch) iff their
+// projections on some face normal of either, or on some cross product of an edge of each,
+// do not overlap. Returns the smallest overlap of the projections over those axes:
+// <= 0 up to round-off means disjoint or touching, a positive value is a lower bound of
+// the depth by which they interpenetrate (the caller picks the tolerance).
 double convexOverlapDepth(const ConvexPolyhedron& a, const ConvexPolyhedron& b);
 
 }  // namespace gcsph::geometry

@@ -5,7 +5,7 @@
 // edge or vertex otherwise: at least 4 vertices and 4 faces, faces of 3 or more distinct
 // valid indices, every vertex used, closed (each edge shared by exactly two faces, once in
 // each direction, which is also consistent orientation), planar faces (every vertex within
-// 1e-9 of the bounding-box diagonal of its face's plane), convex faces, non-zero face
+// 1e-9 times the bounding-box diagonal of its face's plane), convex faces, non-zero face
 // areas, outward orientation (positive volume) and convexity (every vertex behind every
 // face's plane).
 #include "geometry/PlanarPolygon.hpp"
