@@ -268,9 +268,17 @@ template <class Real> void FluidSolver<Real>::step()
 
   if (settings_.beta > 0) {
     const Real uMax = parallel::reduceMax<Real>(exec_, n, FluidSpeed<Real>{c.kind, c.velocity}, ws_);
-    const ShiftingInputs<Real> in{c.kind, c.normal, static_cast<Real>(settings_.support * settings_.delta0),
-                                  static_cast<Real>(settings_.delta0), static_cast<Real>(settings_.beta) * uMax * dt};
-    parallel::parallelFor(exec_, n, ShiftingDisplacement<Real, CsrNeighbourView<Real>>{nv, in, shift_.view()});
+    const ShiftingInputs<Real> in{c.kind,
+                                  c.normal,
+                                  static_cast<Real>(settings_.support * settings_.delta0),
+                                  static_cast<Real>(settings_.delta0),
+                                  static_cast<Real>(settings_.beta) * uMax * dt,
+                                  settings_.shiftMirror ? static_cast<Real>(settings_.delta0 / 2) : Real(INFINITY),
+                                  settings_.shiftMirror,
+                                  box_};
+    parallel::parallelFor(exec_, n,
+                          ShiftingDisplacement<Real, CsrNeighbourView<Real>>{nv, in, shift_.view(),
+                                                                             search_.cellWalk(c.position)});
     parallel::parallelFor(exec_, n,
                           ShiftingApply<Real>{c.kind, shift_.cview(), gradU_.cview(), gradP_.cview(), eos_, v.position,
                                               v.velocity, v.rho, v.p});

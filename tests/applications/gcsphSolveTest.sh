@@ -117,5 +117,19 @@ setKey "$work/viscBad/system/sphSchemes" wallViscousTerm fluid
 [ $rc -ne 0 ] && grep -q "wallViscousTerm" "$work/viscBad/log" && grep -q "fluidMean" "$work/viscBad/log"
 check "unknown wallViscousTerm is an error listing the choices" $?
 
+# sphSchemes shifting/boundaries: mirror (default) or the boundary particles in (17).
+newCase "$work/shiftLayer"
+sed -i 's/boundaries .*/boundaries particles;/' "$work/shiftLayer/system/sphSchemes"
+"$solve" -case "$work/shiftLayer" > "$work/shiftLayer/log" 2>&1; check "shifting boundaries particles runs" $?
+grep -qE "shifting/boundaries +particles" "$work/shiftLayer/log" && grep -qE "shifting/boundaries +mirror" "$work/one/log"
+check "shifting boundaries logged" $?
+! diff -q "$work/shiftLayer/0.01/lagrangian/fluid/positions" "$work/one/0.01/lagrangian/fluid/positions" > /dev/null
+check "shifting boundaries particles moves the fluid differently" $?
+newCase "$work/shiftBad"
+sed -i 's/boundaries .*/boundaries ghost;/' "$work/shiftBad/system/sphSchemes"
+"$solve" -case "$work/shiftBad" > "$work/shiftBad/log" 2>&1; rc=$?
+[ $rc -ne 0 ] && grep -q "boundaries" "$work/shiftBad/log" && grep -q "mirror" "$work/shiftBad/log"
+check "unknown shifting boundaries is an error listing the choices" $?
+
 if [ $fails -ne 0 ]; then echo "$fails check(s) failed"; exit 1; fi
 echo "all checks passed"

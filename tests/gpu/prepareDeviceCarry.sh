@@ -13,7 +13,7 @@ build=build/cuda-device
 # Only the executables with device code (a .nv_fatbin section): the host-only tests run in CI,
 # and the carry must stay under the device tool's 64 MiB. Post-processing runs here, not there.
 for f in $(find "$build/tests" -type f -executable \( -name '*Test' -o -name '*Tests' -o -name '*Benchmark' -o -name 'deviceBandwidth' \)); do
-    readelf -S "$f" | grep -q nv_fatbin && cp "$f" .device-carry/bin/
+    case "$(readelf -S "$f")" in *nv_fatbin*) cp "$f" .device-carry/bin/ ;; esac
 done
 for app in gcsphSolve gcsphFillFluid gcsphDictionary gcsphCheckParticles; do
     cp "$build/bin/$app" .device-carry/bin/

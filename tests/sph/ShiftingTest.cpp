@@ -1,6 +1,9 @@
-// Particle shifting (17)-(19): a uniform (periodic) lattice is a fixed point; near walls
-// the component into the wall is removed so that no particle crosses a wall, where the
-// raw displacement would push some across; the Taylor correction (18)-(19) of the fields.
+// Particle shifting (17)-(19): a uniform (periodic) lattice is a fixed point, and with the
+// box faces as mirrors the fill's lattice is one right up to walls, symmetry planes, edges
+// and corners (summed over the one boundary layer it is not); a particle closer to a wall
+// than delta0/2 is pushed back; near walls the component into the wall is removed so that
+// no particle crosses a wall, where the raw displacement would push some across; the
+// Taylor correction (18)-(19) of the fields.
 #include "sph/Shifting.hpp"
 
 #include "FluidStepTestSupport.hpp"
@@ -17,15 +20,28 @@ namespace {
 
 constexpr double delta0 = 0.1;
 
-parallel::DeviceArray<Vec3d> displacement(const test::PreparedParticles& pp, double factor, double nearDistance)
+parallel::DeviceArray<Vec3d> displacement(const test::PreparedParticles& pp, double factor, double nearDistance,
+                                          const sph::PeriodicBox<double>* mirrorBox = nullptr)
 {
   const Index n = pp.store.size();
   parallel::DeviceArray<Vec3d> shift(parallel::Backend::cpu, n);
   const auto c = pp.store.cview();
-  const sph::ShiftingInputs<double> in{c.kind, c.normal, 3 * delta0, nearDistance, factor};
+  const sph::ShiftingInputs<double> in{
+      c.kind,      c.normal, 3 * delta0, nearDistance, factor, mirrorBox ? 0.5 * delta0 : INFINITY, mirrorBox != nullptr, mirrorBox ? *mirrorBox : sph::PeriodicBox<double>{}};
   parallel::parallelFor(parallel::Exec::cpu(), n,
-                        sph::ShiftingDisplacement<double, sph::CsrNeighbourView<double>>{pp.nv, in, shift.view()});
+                        sph::ShiftingDisplacement<double, sph::CsrNeighbourView<double>>{
+                            pp.nv, in, shift.view(), pp.search->cellWalk(c.position)});
   return shift;
+}
+
+// Max |delta r| over the fluid particles, in units of factor (beta |u|_max dt).
+double worstFluidShift(const test::PreparedParticles& pp, const parallel::DeviceArray<Vec3d>& shift, double factor)
+{
+  double worst = 0;
+  for (Index i = 0; i < pp.store.size(); ++i)
+    if (pp.store.cview().kind[i] == particles::ParticleKind::fluid)
+      worst = std::max(worst, norm(shift.view()[i]) / factor);
+  return worst;
 }
 
 } // namespace
@@ -40,6 +56,59 @@ TEST(Shifting, UniformLatticeIsAFixedPoint)
     worst = std::max(worst, norm(shift.view()[i]));
   EXPECT_EQ(pp.store.size(), 1000);
   EXPECT_LT(worst, 1e-12 * delta0);
+}
+
+TEST(Shifting, MirroredFacesKeepTheLatticeFixedAtWallsEdgesAndCorners)
+{
+  // A closed box of walls (every particle within R of a face, edge or corner somewhere),
+  // and a slab like the cavity's: walls in x, periodic y, symmetry planes 4 delta0 apart in z.
+  geometry::BoxDomain slab = test::boxDomain({0, 0, 0}, {1, 1, 0.4}, geometry::FaceCondition::noSlip);
+  slab.faces[2].type = slab.faces[3].type = geometry::FaceCondition::periodic;
+  slab.faces[4].type = slab.faces[5].type = geometry::FaceCondition::symmetry;
+  for (const geometry::BoxDomain& d :
+       {test::boxDomain({0, 0, 0}, {1, 1, 1}, geometry::FaceCondition::noSlip), slab}) {
+    const test::PreparedParticles pp(test::boxStore(d, delta0, 1000), test::periodicBox(d), delta0);
+    const sph::PeriodicBox<double> box = test::periodicBox(d);
+    const double factor = 1e-5;
+    const auto mirrored = displacement(pp, factor, delta0, &box);
+    EXPECT_LT(worstFluidShift(pp, mirrored, factor), 1e-9) << "with mirror images";
+    // Summed over the one boundary layer, the same lattice is not a fixed point.
+    const auto layer = displacement(pp, factor, -std::numeric_limits<double>::infinity());
+    EXPECT_GT(worstFluidShift(pp, layer, factor), 0.3) << "over the boundary layer";
+  }
+}
+
+TEST(Shifting, MirroredWallPushesACloseParticleBack)
+{
+  // A particle moved to delta0/4 from the wall xMin meets its own image at delta0/2 and is
+  // pushed back towards the lattice's delta0/2; one moved to 3 delta0/4 is pulled back too.
+  const geometry::BoxDomain d = test::boxDomain({0, 0, 0}, {1, 1, 1}, geometry::FaceCondition::noSlip);
+  for (const double x : {0.25 * delta0, 0.75 * delta0}) {
+    test::Store s = test::boxStore(d, delta0, 1000);
+    auto v = s.view();
+    Index a = 0;
+    for (Index i = 0; i < s.size(); ++i)
+      if (v.kind[i] == particles::ParticleKind::fluid &&
+          norm(v.position[i] - Vec3d{0.05, 0.55, 0.55}) < norm(v.position[a] - Vec3d{0.05, 0.55, 0.55}))
+        a = i;
+    v.position[a].x = x;
+    const Vec3d moved = v.position[a];
+    const test::PreparedParticles pp(std::move(s), test::periodicBox(d), delta0);
+    const sph::PeriodicBox<double> box = test::periodicBox(d);
+    const auto shift = displacement(pp, 1e-5, delta0, &box);
+    Index b = 0;
+    for (Index i = 0; i < pp.store.size(); ++i)
+      if (norm(pp.store.cview().position[i] - moved) < 1e-12)
+        b = i;
+    const Vec3d sb = shift.view()[b];
+    if (x < 0.5 * delta0) {
+      EXPECT_GT(sb.x, 0.0) << "at x = " << x;
+    } else {
+      EXPECT_LT(sb.x, 0.0) << "at x = " << x;
+      EXPECT_GE(moved.x + sb.x, 0.5 * delta0) << "not past delta0/2 (keepOff)";
+    }
+    EXPECT_LT(std::abs(sb.y) + std::abs(sb.z), 1e-9 * std::abs(sb.x)) << "only along the normal, by symmetry";
+  }
 }
 
 TEST(Shifting, NoParticleCrossesAWall)

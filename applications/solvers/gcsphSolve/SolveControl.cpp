@@ -97,8 +97,11 @@ SolveControl readSolveControl(const CaseDictionaries& d)
     s.subDict("massCorrection").checkKeys({"Gamma"});
   c.fluid.beta = s.found("shifting") ? s.subDict("shifting").getOrDefault<double>("beta", 0.01)
                                      : s.getOrDefault<double>("shifting/beta", 0.01);
-  if (s.found("shifting"))
-    s.subDict("shifting").checkKeys({"beta"});
+  if (s.found("shifting")) {
+    const core::Dictionary& sh = s.subDict("shifting");
+    sh.checkKeys({"beta", "boundaries"});
+    c.fluid.shiftMirror = sh.getEnumOrDefault("boundaries", {"mirror", "particles"}, "mirror") == "mirror";
+  }
   {
     const std::string w = s.getEnumOrDefault("wallViscousTerm", {"boundary", "fluidMean", "none"}, "boundary");
     c.fluid.wallViscousTerm = w == "boundary"    ? sph::WallViscousTerm::boundary
