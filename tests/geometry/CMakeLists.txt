@@ -9,4 +9,5 @@ gcsph_add_test(geometryTests
           SphereTest.cpp
           CompoundShapeTest.cpp
           CompoundBuildersTest.cpp
+          TriangleMeshTest.cpp
   DEPENDS gcsph::geometry)
