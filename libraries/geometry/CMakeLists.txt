@@ -5,3 +5,10 @@ gcsph_add_library(geometry
           ConvexOverlap.cpp CompoundShape.cpp CompoundBuilders.cpp
           TriangleGeometry.cpp VertexWelding.cpp TriangleShadow.cpp TriangleMesh.cpp TriangleMeshSampling.cpp
   DEPENDS gcsph::core gcsph::parallel Eigen3::Eigen)
+# The STL/OBJ reader needs assimp (GCSPH_WITH_ASSIMP); the rest of geometry builds without.
+# assimp stays private: only TriangleMeshReader.cpp includes its headers.
+if(GCSPH_WITH_ASSIMP)
+  target_sources(gcsph_geometry PRIVATE TriangleMeshReader.cpp)
+  target_link_libraries(gcsph_geometry PRIVATE assimp::assimp)
+  target_compile_definitions(gcsph_geometry PUBLIC GCSPH_HAVE_ASSIMP=1)
+endif()

@@ -11,3 +11,7 @@ gcsph_add_test(geometryTests
           CompoundBuildersTest.cpp
           TriangleMeshTest.cpp
   DEPENDS gcsph::geometry)
+# The STL/OBJ reader's tests write their files into a temporary folder; only with assimp.
+if(GCSPH_WITH_ASSIMP)
+  target_sources(geometryTests PRIVATE TriangleMeshReaderTest.cpp)
+endif()
