@@ -141,6 +141,15 @@ TEST(TriangleMeshReader, RejectsAnEmptyFile)
   EXPECT_TRUE(e.find("no meshes") != std::string::npos || e.find("cannot be read") != std::string::npos) << e;
 }
 
+TEST(TriangleMeshReader, RejectsFilesAssimpCannotParse)
+{
+  const TemporaryFolder dir;
+  std::ofstream(dir / "garbage.stl") << "solid garbage\n  facet normal 0 0 1\n    outer loop\n      vertex 0 0\n";
+  readError(dir / "garbage.stl");  // names the file, whatever assimp makes of it
+  std::ofstream(dir / "garbage.obj") << "f 1 2 3\n";  // a face of vertices that do not exist
+  readError(dir / "garbage.obj");
+}
+
 TEST(TriangleMeshReader, RejectsATruncatedBinaryStlNamingTheTriangle)
 {
   const TemporaryFolder dir;
