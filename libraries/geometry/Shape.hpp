@@ -1,7 +1,8 @@
 #pragma once
 // The rigid-body shapes of the solids (NUMERICS.md 2.6): one interface for the analytic
-// sphere, convex polyhedra and compounds of convex polyhedra, and for the triangle meshes
-// and analytic shapes (ellipsoid, capsule) still to come.
+// sphere, convex polyhedra, compounds of convex polyhedra and closed triangle meshes
+// (TriangleMesh.hpp, read from STL/OBJ by TriangleMeshReader.hpp), and for the analytic
+// shapes (ellipsoid, capsule) still to come.
 //
 // Why a virtual interface and not a std::variant: the set of shapes is open (STL meshes
 // through assimp, more analytic shapes) and each new one should be one new class, not an
