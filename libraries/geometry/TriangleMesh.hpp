@@ -70,7 +70,9 @@ public:
   Aabb boundingBox() const override { return box_; }
   double surfaceArea() const override { return surfaceArea_; }
   // Triangles of area >= delta0^2 by PolygonSampling (bands), each particle carrying its
-  // cell's exact area; smaller triangles are gathered into patches of about delta0^2
+  // cell's exact area; two such coplanar triangles sharing their longest edge and forming a
+  // convex quadrilateral (a flat rectangle cut along its diagonal) as that quadrilateral
+  // (the bilinear grid); smaller triangles are gathered into patches of about delta0^2
   // (neighbours across edges, nearest first, normals within 30 degrees of the first), one
   // particle per patch at the point of the patch nearest its area centroid, with the
   // patch's mean normal and exact total area. The areas add up to surfaceArea() to

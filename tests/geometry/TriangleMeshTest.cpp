@@ -218,7 +218,25 @@ TEST(TriangleMesh, SampledAreasAddUpAndParticlesLieOnTheSurface)
       EXPECT_NEAR(static_cast<double>(s.size()), 6.0 / (delta0 * delta0), 0.25 * 6.0 / (delta0 * delta0)) << delta0;
     }
   }
-  expectSpacing(cube.sampleSurface(0.05), 0.05, 0.3, 1.5);
+  // Each square face is two triangles sharing their longest edge: sampled as the square,
+  // the bilinear grid of ConvexPolyhedron, exactly 1/delta0^2 particles a face.
+  const SurfaceSamples grid = cube.sampleSurface(0.05);
+  EXPECT_EQ(grid.size(), 6u * 400u);
+  expectSpacing(grid, 0.05, 0.7, 1.001);  // 0.707 delta0 across the cube's edges
+  // With a vertex added on the edge 0-1 the bottom face is a trapezoid pair and a lone
+  // triangle, the front face two triangles that pair with nothing: still sampled, areas
+  // still exact.
+  MeshData cut = unitCube();
+  cut.vertices.push_back({0.5, 0.0, 0.0});  // on the bottom edge 0-1 ...
+  cut.triangles[0] = {0, 3, 2};             // ... splitting triangle (0 2 1) of the bottom face
+  cut.triangles[1] = {0, 2, 8};
+  cut.triangles.push_back({8, 2, 1});
+  cut.triangles[4] = {0, 8, 5};  // and the front triangle (0 1 5) that shares edge 0-1
+  cut.triangles.push_back({8, 1, 5});
+  const TriangleMesh cutCube = build(cut, "cut cube");
+  const SurfaceSamples sc = cutCube.sampleSurface(0.05);
+  EXPECT_NEAR(sc.totalArea(), 6.0, 1e-12);
+  expectOnSurfaceAndOutward(cutCube, sc, 0.05, 1e-12);
   const TriangleMesh u = build(voxelSurface(uCells()), "U");
   const SurfaceSamples su = u.sampleSurface(0.1);
   EXPECT_NEAR(su.totalArea(), 22.0, 1e-11);
