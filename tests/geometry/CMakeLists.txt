@@ -9,4 +9,9 @@ gcsph_add_test(geometryTests
           SphereTest.cpp
           CompoundShapeTest.cpp
           CompoundBuildersTest.cpp
+          TriangleMeshTest.cpp
   DEPENDS gcsph::geometry)
+# The STL/OBJ reader's tests write their files into a temporary folder; only with assimp.
+if(GCSPH_WITH_ASSIMP)
+  target_sources(geometryTests PRIVATE TriangleMeshReaderTest.cpp)
+endif()
