@@ -105,12 +105,14 @@ gDict "$work/gBad" "applyToFluid yes;"
 [ $rc -ne 0 ] && grep -q "constant/g" "$work/gBad/log" && grep -q "'g'" "$work/gBad/log"; check "constant/g without g is an error naming the file" $?
 
 # sphSchemes wallViscousTerm: where the viscous term of (25) comes from.
-newCase "$work/visc"
-setKey "$work/visc/system/sphSchemes" wallViscousTerm fluidMean
-"$solve" -case "$work/visc" > "$work/visc/log" 2>&1; check "wallViscousTerm fluidMean runs" $?
-grep -qE "wallViscousTerm +fluidMean" "$work/visc/log"; check "wallViscousTerm logged" $?
-! diff -q "$work/visc/0.01/lagrangian/boundary/p" "$work/one/0.01/lagrangian/boundary/p" > /dev/null
-check "wallViscousTerm fluidMean changes the wall pressure" $?
+for v in boundary fluidMean; do
+    newCase "$work/visc-$v"
+    setKey "$work/visc-$v/system/sphSchemes" wallViscousTerm $v
+    "$solve" -case "$work/visc-$v" > "$work/visc-$v/log" 2>&1; check "wallViscousTerm $v runs" $?
+    grep -qE "wallViscousTerm +$v" "$work/visc-$v/log"; check "wallViscousTerm $v logged" $?
+done
+! diff -q "$work/visc-boundary/0.01/lagrangian/boundary/p" "$work/visc-fluidMean/0.01/lagrangian/boundary/p" > /dev/null
+check "wallViscousTerm fluidMean and boundary give different wall pressures" $?
 newCase "$work/viscBad"
 setKey "$work/viscBad/system/sphSchemes" wallViscousTerm fluid
 "$solve" -case "$work/viscBad" > "$work/viscBad/log" 2>&1; rc=$?
