@@ -85,23 +85,10 @@ bool CompoundShape::inside(const Eigen::Vector3d& x) const
 
 SurfacePoint CompoundShape::closestSurfacePoint(const Eigen::Vector3d& x) const
 {
-  SurfacePoint r;
-  double best = std::numeric_limits<double>::infinity();
-  Eigen::Vector3d faceNormal = Eigen::Vector3d::UnitZ();
-  for (const SurfacePatch& s : patches_) {
-    const Eigen::Vector3d p = closestPointOnConvexPolygon(s.polygon, s.normal, x);
-    const double d2 = (x - p).squaredNorm();
-    if (d2 < best) {
-      best = d2;
-      r.point = p;
-      faceNormal = s.normal;
-    }
-  }
-  const double d = std::sqrt(best);
-  const bool in = inside(x);
-  r.signedDistance = in ? -d : d;
-  r.normal = d > tolerance_ ? Eigen::Vector3d((in ? -1.0 : 1.0) * (x - r.point) / d) : faceNormal;
-  return r;
+  return nearestOnPieces(
+      x, patches_.size(),
+      [&](std::size_t k) { return closestPointOnConvexPolygon(patches_[k].polygon, patches_[k].normal, x); },
+      [&](std::size_t k) { return patches_[k].normal; }, inside(x), tolerance_);
 }
 
 double CompoundShape::projectedArea(const Eigen::Vector3d& direction) const

@@ -153,23 +153,10 @@ bool ConvexPolyhedron::inside(const Eigen::Vector3d& x) const
 
 SurfacePoint ConvexPolyhedron::closestSurfacePoint(const Eigen::Vector3d& x) const
 {
-  SurfacePoint r;
-  double best = std::numeric_limits<double>::infinity();
-  int bestFace = 0;
-  for (std::size_t f = 0; f < facePolygons_.size(); ++f) {
-    const Eigen::Vector3d p = closestPointOnConvexPolygon(facePolygons_[f], normals_[f], x);
-    const double d2 = (x - p).squaredNorm();
-    if (d2 < best) {
-      best = d2;
-      r.point = p;
-      bestFace = static_cast<int>(f);
-    }
-  }
-  const double d = std::sqrt(best);
-  const bool in = inside(x);
-  r.signedDistance = in ? -d : d;
-  r.normal = d > tolerance_ ? Eigen::Vector3d((in ? -1.0 : 1.0) * (x - r.point) / d) : normals_[bestFace];
-  return r;
+  return nearestOnPieces(
+      x, facePolygons_.size(),
+      [&](std::size_t f) { return closestPointOnConvexPolygon(facePolygons_[f], normals_[f], x); },
+      [&](std::size_t f) { return normals_[f]; }, inside(x), tolerance_);
 }
 
 double ConvexPolyhedron::signedDistance(const Eigen::Vector3d& x) const

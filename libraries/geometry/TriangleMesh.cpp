@@ -295,24 +295,13 @@ bool TriangleMesh::inside(const Eigen::Vector3d& x) const
 
 SurfacePoint TriangleMesh::closestSurfacePoint(const Eigen::Vector3d& x) const
 {
-  SurfacePoint r;
-  double best = std::numeric_limits<double>::infinity();
-  int bestTriangle = 0;
-  for (std::size_t t = 0; t < triangles_.size(); ++t) {
-    const auto& tri = triangles_[t];
-    const Eigen::Vector3d p = closestPointOnTriangle(vertices_[tri[0]], vertices_[tri[1]], vertices_[tri[2]], x);
-    const double d2 = (x - p).squaredNorm();
-    if (d2 < best) {
-      best = d2;
-      r.point = p;
-      bestTriangle = static_cast<int>(t);
-    }
-  }
-  const double d = std::sqrt(best);
-  const bool in = inside(x);
-  r.signedDistance = in ? -d : d;
-  r.normal = d > tolerance_ ? Eigen::Vector3d((in ? -1.0 : 1.0) * (x - r.point) / d) : normals_[bestTriangle];
-  return r;
+  return nearestOnPieces(
+      x, triangles_.size(),
+      [&](std::size_t t) {
+        const auto& tri = triangles_[t];
+        return closestPointOnTriangle(vertices_[tri[0]], vertices_[tri[1]], vertices_[tri[2]], x);
+      },
+      [&](std::size_t t) { return normals_[t]; }, inside(x), tolerance_);
 }
 
 double TriangleMesh::projectedArea(const Eigen::Vector3d& direction) const

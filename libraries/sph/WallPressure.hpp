@@ -53,7 +53,7 @@ template <class Real, SphKernel K> struct WallPressureEvaluator {
     Vec3<Real> num; // sum_j V_j p_j / rho_j grad W_ij
     Vec3<Real> den; // sum_j V_j / rho_j grad W_ij
     Real scale;     // sum_j V_j / rho_j |grad W_ij|
-    Real lapN;      // sum_j V_j W_ij n_i.lap^c u_j (fluidMean)
+    Vec3<Real> lap; // sum_j V_j W_ij lap^c u_j (fluidMean)
     Real wSum;      // sum_j V_j W_ij (fluidMean)
     FluidSideMoments<Real> side;
     bool active;
@@ -68,8 +68,8 @@ template <class Real, SphKernel K> struct WallPressureEvaluator {
   {
     return k == particles::ParticleKind::wall || k == particles::ParticleKind::solidSurface;
   }
-  GCSPH_HD Accumulator begin(Index i) const { return Accumulator{{}, {}, Real(0), Real(0), Real(0), {}, handles(in.kind[i])}; }
-  GCSPH_HD void pair(Accumulator& acc, Index i, Index j, const Vec3<Real>& rij, Real r) const
+  GCSPH_HD Accumulator begin(Index i) const { return Accumulator{{}, {}, Real(0), {}, Real(0), {}, handles(in.kind[i])}; }
+  GCSPH_HD void pair(Accumulator& acc, Index, Index j, const Vec3<Real>& rij, Real r) const
   {
     if (!acc.active || in.kind[j] != particles::ParticleKind::fluid)
       return;
@@ -82,7 +82,7 @@ template <class Real, SphKernel K> struct WallPressureEvaluator {
     acc.scale -= w * dw; // dw <= 0
     if (in.viscous == WallViscousTerm::fluidMean) {
       const Real vw = volumes[j] * kernel.w(r);
-      acc.lapN += vw * dot(in.normal[i], in.lapU[j]);
+      acc.lap += vw * in.lapU[j];
       acc.wSum += vw;
     }
   }
@@ -103,7 +103,7 @@ template <class Real, SphKernel K> struct WallPressureEvaluator {
     if (in.viscous == WallViscousTerm::boundary)
       lapN = dot(n, in.lapU[i]);
     else if (in.viscous == WallViscousTerm::fluidMean && acc.wSum > Real(0))
-      lapN = acc.lapN / acc.wSum;
+      lapN = dot(n, acc.lap) / acc.wSum;
     Real rhs = dot(bn, acc.num) - in.nu * lapN - dot(n, in.gFluid);
     if (in.wallAccel.size() > 0)
       rhs += dot(n, in.wallAccel[i]);

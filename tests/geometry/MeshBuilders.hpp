@@ -2,10 +2,12 @@
 // Triangle meshes for the TriangleMesh tests, built by hand so that the tests do not lean
 // on the code under test: the unit cube, an icosphere, the boundary of a set of voxels
 // (non-convex solids), and an independent shadow area by casting lines.
+#include "RasterShadow.hpp"
 #include "geometry/OrthonormalBasis.hpp"
 #include "geometry/TriangleMesh.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -125,28 +127,14 @@ inline bool lineCrossesTriangle(const Eigen::Vector3d& o, const Eigen::Vector3d&
   return v >= 0.0 && u + v <= 1.0;
 }
 
-// The shadow area along the unit d by an n x n grid of lines over the projected bounding
-// rectangle, each line counted if it crosses any triangle.
+// The shadow area of a mesh along the unit d (RasterShadow.hpp).
 inline double rasterMeshShadow(const MeshData& m, const Eigen::Vector3d& d, int n)
 {
-  const auto [e1, e2] = orthonormalBasis(d);
-  double lo1 = std::numeric_limits<double>::infinity(), hi1 = -lo1, lo2 = lo1, hi2 = -lo1;
-  for (const auto& v : m.vertices) {
-    lo1 = std::min(lo1, v.dot(e1)), hi1 = std::max(hi1, v.dot(e1));
-    lo2 = std::min(lo2, v.dot(e2)), hi2 = std::max(hi2, v.dot(e2));
-  }
-  const double h1 = (hi1 - lo1) / n, h2 = (hi2 - lo2) / n;
-  long hits = 0;
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) {
-      const Eigen::Vector3d o = (lo1 + (i + 0.5) * h1) * e1 + (lo2 + (j + 0.5) * h2) * e2;
-      for (const auto& t : m.triangles)
-        if (lineCrossesTriangle(o, d, m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]])) {
-          ++hits;
-          break;
-        }
-    }
-  return hits * h1 * h2;
+  return rasterShadow(m.vertices, d, n, [&](const Eigen::Vector3d& o) {
+    return std::any_of(m.triangles.begin(), m.triangles.end(), [&](const auto& t) {
+      return lineCrossesTriangle(o, d, m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]);
+    });
+  });
 }
 
 // The volume of a closed outward mesh as the sum of the cones from the origin over its

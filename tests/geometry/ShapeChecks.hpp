@@ -2,6 +2,7 @@
 // Checks shared by the shape tests: the sampled particles lie on the surface, their
 // normals are unit and point out of the solid (a step along n leaves it, a step against n
 // enters it), and their spacing is near delta0.
+#include "RasterShadow.hpp"
 #include "core/Error.hpp"
 #include "geometry/ConvexPolyhedron.hpp"
 #include "geometry/OrthonormalBasis.hpp"
@@ -113,29 +114,14 @@ inline bool lineMeets(const ConvexPolyhedron& p, const Eigen::Vector3d& o, const
   return lo <= hi;
 }
 
-// The shadow area of a union of convex parts along the unit direction d by casting an
-// n x n grid of lines across its bounding box (an independent check of projectedArea).
+// The shadow area of a union of convex parts along the unit direction d (RasterShadow.hpp).
 inline double rasterShadowArea(const std::vector<ConvexPolyhedron>& parts, const Eigen::Vector3d& d, int n)
 {
-  const auto [e1, e2] = orthonormalBasis(d);
-  double lo1 = std::numeric_limits<double>::infinity(), hi1 = -lo1, lo2 = lo1, hi2 = -lo1;
-  for (const auto& p : parts)
-    for (const auto& v : p.vertices()) {
-      lo1 = std::min(lo1, v.dot(e1)), hi1 = std::max(hi1, v.dot(e1));
-      lo2 = std::min(lo2, v.dot(e2)), hi2 = std::max(hi2, v.dot(e2));
-    }
-  const double h1 = (hi1 - lo1) / n, h2 = (hi2 - lo2) / n;
-  long hits = 0;
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) {
-      const Eigen::Vector3d o = (lo1 + (i + 0.5) * h1) * e1 + (lo2 + (j + 0.5) * h2) * e2;
-      for (const auto& p : parts)
-        if (lineMeets(p, o, d)) {
-          ++hits;
-          break;
-        }
-    }
-  return hits * h1 * h2;
+  std::vector<Eigen::Vector3d> points;
+  for (const auto& p : parts) points.insert(points.end(), p.vertices().begin(), p.vertices().end());
+  return rasterShadow(points, d, n, [&](const Eigen::Vector3d& o) {
+    return std::any_of(parts.begin(), parts.end(), [&](const ConvexPolyhedron& p) { return lineMeets(p, o, d); });
+  });
 }
 
 }  // namespace gcsph::geometry::test

@@ -96,10 +96,11 @@ TEST(Shifting, MirroredWallPushesACloseParticleBack)
     const test::PreparedParticles pp(std::move(s), test::periodicBox(d), delta0);
     const sph::PeriodicBox<double> box = test::periodicBox(d);
     const auto shift = displacement(pp, 1e-5, delta0, &box);
-    Index b = 0;
+    Index b = -1;
     for (Index i = 0; i < pp.store.size(); ++i)
       if (norm(pp.store.cview().position[i] - moved) < 1e-12)
         b = i;
+    ASSERT_GE(b, 0) << "the moved particle after the sort";
     const Vec3d sb = shift.view()[b];
     if (x < 0.5 * delta0) {
       EXPECT_GT(sb.x, 0.0) << "at x = " << x;
