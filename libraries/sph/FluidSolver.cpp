@@ -169,7 +169,7 @@ FluidSolver<Real>::FluidSolver(const parallel::Exec& exec, const FluidSolverSett
                                             static_cast<Real>(settings.gamma)},
       kernel_(static_cast<Real>(settings.support * settings.delta0) / QuinticKernel<Real>::kappa),
       box_(makeBox<Real>(settings)), search_(exec, box_, static_cast<Real>(settings.support * settings.delta0)),
-      ws_(exec.backend)
+      ws_(exec.backend), timer_(exec, settings.profile)
 {
   const Index n = store_.size();
   for (auto* a : {&volume_, &rho0_, &drhodt_, &pNew_})
@@ -204,13 +204,17 @@ template <class Real> void FluidSolver<Real>::evaluateRates(const CsrNeighbourVi
   const ParticleRange all = ParticleRange::all(n);
   auto v = store_.view();
   const auto c = store_.cview();
+  timer_.mark("volume");
   parallel::parallelFor(exec_, n, VolumeKernel<Real>{c.mass, c.rho, volume_.view()});
+  timer_.mark("correction B, Bhat (10)-(11)");
   // Recomputed per stage: positions are those of the step, but V = m / rho changes.
   fallbacks_ =
       computeCorrectionTensors<Real>(exec_, kernel_, nv, volume_.cview(), all, {b_.view(), bhat_.view(), flags_.view()},
                                      search_.workspace(), settings_.correction);
   const OperatorFields<Real> fields{volume_.cview(), b_.cview(), bhat_.cview()};
+  timer_.mark("grad u");
   correctedVectorGradient<Real>(exec_, kernel_, nv, fields, c.velocity, all, gradU_.view());
+  timer_.mark("lap u");
   correctedVectorLaplacian<Real>(exec_, kernel_, nv, fields, c.velocity, gradU_.cview(), all, lapU_.view());
 
   // Boundary values from the fluid side (FluidSideCorrection.hpp): (25) and (27) over fluid
@@ -218,24 +222,30 @@ template <class Real> void FluidSolver<Real>::evaluateRates(const CsrNeighbourVi
   const Real nu = static_cast<Real>(settings_.nu);
   const Vec3<Real> g = settings_.gFluid.cast<Real>();
   const Real minEigenRatioB = static_cast<Real>(settings_.correction.minEigenRatioB);
+  timer_.mark("wall pressure (25)");
   parallel::fill(exec_, boundaryFellBack_.view(), std::int32_t(0));
   wallPressure<Real>(exec_, kernel_, nv, volume_.cview(),
                      WallPressureInputs<Real>{c.kind, c.normal, c.rho, c.p, lapU_.cview(), {}, nu, g, minEigenRatioB,
                                               settings_.wallViscousTerm},
                      all, WallPressureOutput<Real>{pNew_.view(), boundaryFellBack_.view()});
+  timer_.mark("symmetry (27)");
   symmetryBoundary<Real>(exec_, kernel_, nv, volume_.cview(),
                          SymmetryBoundaryInputs<Real>{c.kind, c.normal, c.p, c.velocity, minEigenRatioB}, all,
                          SymmetryBoundaryOutput<Real>{pNew_.view(), uNew_.view(), boundaryFellBack_.view()});
+  timer_.mark("boundary values");
   parallel::parallelFor(exec_, n,
                         ApplyBoundaryValues<Real>{c.kind, pNew_.cview(), uNew_.cview(), eos_, v.p, v.rho, v.velocity});
   boundaryFallbacks_ = parallel::reduceSum<Index>(exec_, n, CountInt{boundaryFellBack_.cview()}, ws_);
 
+  timer_.mark("grad p");
   correctedGradient<Real>(exec_, kernel_, nv, fields, c.p, all, gradP_.view());
   parallel::parallelFor(exec_, n, PressureAcceleration<Real>{gradP_.cview(), c.rho, accel_.view()});
+  timer_.mark("continuity (12)/(14)");
   continuityRate<Real>(exec_, kernel_, nv, fields,
                        ContinuityRateInputs<Real>{c.kind, c.rho, c.p, gradU_.cview(), accel_.cview(),
                                                   static_cast<Real>(settings_.Gamma), static_cast<Real>(settings_.dt)},
                        all, drhodt_.view());
+  timer_.mark("momentum (13)");
   parallel::parallelFor(exec_, n, MomentumRate<Real>{c.kind, accel_.cview(), lapU_.cview(), nu, g, dudt_.view()});
 }
 
@@ -243,11 +253,13 @@ template <class Real> void FluidSolver<Real>::step()
 {
   const Index n = store_.size();
   const Real dt = static_cast<Real>(settings_.dt);
+  timer_.mark("sort by cell");
   {
     const parallel::Span<const Index> perm = search_.sort(store_.position().cview());
     parallel::copyBytes(exec_.backend, permutation_.data(), exec_.backend, perm.data(), permutation_.bytes());
     store_.reorder(exec_, permutation_);
   }
+  timer_.mark("neighbour list (CSR)");
   const CsrNeighbourView<Real> nv = [&] {
     const auto positions = store_.position().cview();
     search_.buildCsr(positions);
@@ -255,18 +267,22 @@ template <class Real> void FluidSolver<Real>::step()
   }();
   auto v = store_.view();
   const auto c = store_.cview();
+  timer_.mark("integration");
   copyArray(exec_, u0_, store_.velocity());
   copyArray(exec_, rho0_, store_.rho());
   const StepStartState<Real> start{u0_.cview(), rho0_.cview()};
   const FluidRates<Real> rates{dudt_.cview(), drhodt_.cview()};
 
   evaluateRates(nv);
+  timer_.mark("integration");
   parallel::parallelFor(exec_, n, PredictorStage<Real>{c.kind, start, rates, dt, eos_, v.velocity, v.rho, v.p});
   evaluateRates(nv);
+  timer_.mark("integration");
   parallel::parallelFor(exec_, n, CorrectorStage<Real>{c.kind, start, rates, dt, eos_, v.velocity, v.rho, v.p});
   parallel::parallelFor(exec_, n, PositionUpdate<Real>{c.kind, c.velocity, dt, v.position});
 
   if (settings_.beta > 0) {
+    timer_.mark("shifting (17)-(19)");
     const Real uMax = parallel::reduceMax<Real>(exec_, n, FluidSpeed<Real>{c.kind, c.velocity}, ws_);
     const ShiftingInputs<Real> in{c.kind,
                                   c.normal,
@@ -283,15 +299,23 @@ template <class Real> void FluidSolver<Real>::step()
                           ShiftingApply<Real>{c.kind, shift_.cview(), gradU_.cview(), gradP_.cview(), eos_, v.position,
                                               v.velocity, v.rho, v.p});
   }
+  timer_.mark("guard");
   parallel::parallelFor(exec_, n,
                         FluidStepGuard<Real>{c.kind, box_, static_cast<Real>(settings_.delta0 / 4), v.position,
                                              v.velocity, intervened_.view()});
   guardInterventions_ += parallel::reduceSum<Index>(exec_, n, CountInt{intervened_.cview()}, ws_);
+  timer_.mark("partition fluid first");
   partitionFluidFirst();
+  timer_.finish();
 }
 
 template <class Real> std::optional<FluidSolverInstability> FluidSolver<Real>::checkStability()
 {
+  timer_.mark("stability check");
+  struct Finish {
+    parallel::StageTimer& t;
+    ~Finish() { t.finish(); }
+  } finish{timer_};
   const auto c = store_.cview();
   // Boundary particles first: a wall pressure past the tensile limit of (4) gives the wall
   // rho = 0, hence an infinite volume m / rho, and the NaN that follows reaches the fluid
@@ -357,6 +381,11 @@ template <class Real> std::optional<FluidSolverInstability> FluidSolver<Real>::c
 
 template <class Real> FluidSolverDiagnostics FluidSolver<Real>::diagnostics()
 {
+  timer_.mark("diagnostics");
+  struct Finish {
+    parallel::StageTimer& t;
+    ~Finish() { t.finish(); }
+  } finish{timer_};
   const auto c = store_.cview();
   FluidSolverDiagnostics d;
   d.kineticEnergy = parallel::reduceSum<double>(exec_, nFluid_, KineticEnergy<Real>{c.mass, c.velocity}, ws_);

@@ -29,6 +29,7 @@
 // correction (18)-(19) and the step's neighbour list with the moved positions (Shifting.hpp).
 #include "parallel/DeviceArray.hpp"
 #include "parallel/Exec.hpp"
+#include "parallel/StageTimer.hpp"
 #include "parallel/Workspace.hpp"
 #include "particles/ParticleStore.hpp"
 #include "sph/CorrectionTensors.hpp"
@@ -44,6 +45,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 namespace gcsph::sph {
 
@@ -66,6 +68,10 @@ public:
   std::optional<FluidSolverInstability> checkStability();
 
   FluidSolverDiagnostics diagnostics();
+
+  // Device time per stage of step(), checkStability() and diagnostics() since the start,
+  // when settings.profile is on (empty otherwise). Waits for queued work.
+  std::vector<parallel::StageTimer::Stage> profile() { return timer_.totals(); }
 
   // The particles, fluid first ([0, fluidCount())), then boundary, between steps.
   const Store& store() const { return store_; }
@@ -98,6 +104,7 @@ private:
   CorrectionFallbacks fallbacks_{};
   Index boundaryFallbacks_ = 0;
   long long guardInterventions_ = 0;
+  parallel::StageTimer timer_;
 };
 
 extern template class FluidSolver<float>;

@@ -23,6 +23,7 @@ struct FluidSolverSettings {
   // Scheme (system/sphSchemes).
   double Gamma = 1;   // mass correction (14); 0: off
   double beta = 0.01; // shifting (17); 0: off
+  bool profile = false;    // time each stage of the step (parallel::StageTimer; gcsphSolve -profile)
   bool shiftMirror = true; // (17) over mirror images in the box faces (Shifting.hpp)
   double dt = 0;      // time step (24), fixed
   WallViscousTerm wallViscousTerm = WallViscousTerm::boundary; // the viscous term of (25)

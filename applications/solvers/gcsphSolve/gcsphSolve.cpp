@@ -159,13 +159,49 @@ public:
       if (stop) {
         log_.info("Stop requested (signal): wrote time " + core::timeName(t, control_.timePrecision) +
                   "; continue with startFrom latestTime");
+        reportProfile(step, std::chrono::steady_clock::now() - wallStart);
         return 0;
       }
     }
+    reportProfile(nSteps, std::chrono::steady_clock::now() - wallStart);
     return 0;
   }
 
 private:
+  // The -profile table: per stage the time, the time per step and the share of the steps'
+  // total; what is left of the wall time is writes, progress output and host work.
+  void reportProfile(long long steps, std::chrono::steady_clock::duration wall)
+  {
+    if (!control_.fluid.profile || steps <= 0)
+      return;
+    const auto stages = solver_.profile();
+    double total = 0;
+    for (const auto& st : stages)
+      total += st.seconds;
+    const double wallS = std::chrono::duration<double>(wall).count();
+    std::ostringstream os;
+    os << "Profile over " << steps << " steps (" << solver_.store().size() << " particles; "
+       << (solver_.exec().onDevice() ? "device time between CUDA events" : "host clock") << "):\n";
+    char line[160];
+    std::snprintf(line, sizeof line, "  %-30s %12s %12s %7s %8s\n", "stage", "total [s]", "per step [ms]", "share",
+                  "entries");
+    os << line;
+    for (const auto& st : stages) {
+      std::snprintf(line, sizeof line, "  %-30s %12.4f %12.4f %6.1f%% %8lld\n", st.name.c_str(), st.seconds,
+                    1e3 * st.seconds / static_cast<double>(steps), total > 0 ? 100.0 * st.seconds / total : 0.0,
+                    st.count);
+      os << line;
+    }
+    std::snprintf(line, sizeof line, "  %-30s %12.4f %12.4f  (%.3g particle-steps/s)\n", "all stages", total,
+                  1e3 * total / static_cast<double>(steps),
+                  static_cast<double>(solver_.store().size()) * static_cast<double>(steps) / (total > 0 ? total : 1e-300));
+    os << line;
+    std::snprintf(line, sizeof line, "  %-30s %12.4f %12.4f\n", "wall time of the loop", wallS,
+                  1e3 * wallS / static_cast<double>(steps));
+    os << line;
+    log_.info(os.str());
+  }
+
   void writeTime(double t)
   {
     const std::string name = core::timeName(t, control_.timePrecision);
@@ -207,12 +243,17 @@ int run(int argc, char* argv[])
                        "Gradient-corrected weakly compressible SPH: advances the particles of the case from the start "
                        "time of system/controlDict to endTime and writes time folders.",
                        common);
+  core::po::options_description own("gcsphSolve options");
+  own.add_options()("profile", "time every stage of the step on the back-end (device time on CUDA) and print a "
+                               "table at the end: where a step's time goes");
+  cl.addOptions(own);
   if (auto rc = cl.parseOrExit(argc, argv))
     return *rc;
 
   const core::CaseDirectory caseDir(cl.casePath());
   const solve::CaseDictionaries dicts = solve::CaseDictionaries::read(caseDir);
-  const solve::SolveControl control = solve::readSolveControl(dicts);
+  solve::SolveControl control = solve::readSolveControl(dicts);
+  control.fluid.profile = cl.given("profile");
   parallel::Exec exec;
   exec.backend = parallel::parseBackend(cl.backend().value_or(control.backend));
 
