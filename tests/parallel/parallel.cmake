@@ -4,5 +4,5 @@
 # unit on purpose (it checks what a host-only translation unit may and may not call).
 gcsph_add_test(parallelTests
   SOURCES HostUnitTest.cpp
-  KERNEL_SOURCES DeviceArrayTest.cpp ReduceTest.cpp ScanSortTest.cpp GatherFillAtomicTest.cpp
+  KERNEL_SOURCES DeviceArrayTest.cpp ReduceTest.cpp ScanSortTest.cpp GatherFillAtomicTest.cpp StageTimerTest.cpp
   DEPENDS gcsph::parallel)
