@@ -10,3 +10,7 @@ if(GCSPH_WITH_VTK)
 endif()
 add_dependencies(postProcessingTest ${gcsphPostTools})
 target_compile_definitions(postProcessingTest PRIVATE GCSPH_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+# gcsphDrag on synthetic body series written by the script (no solver run needed).
+add_test(NAME gcsphDrag.commandLine
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gcsphDragTest.sh ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(gcsphDrag.commandLine PROPERTIES LABELS "unit;utilities")
