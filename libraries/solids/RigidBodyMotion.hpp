@@ -57,7 +57,10 @@ struct BodyStage {
   BodyAcceleration acceleration;
 };
 
-// Weight plus buoyancy (28): F_s = (m - rho_f V) g, g applied to solids only.
+// Weight plus buoyancy (28): F_s = (m - rho_f V) g, g applied to solids only. The buoyancy
+// term stands for the hydrostatic pressure the fluid does not carry (no gravity on the fluid,
+// the paper's cases); where the fluid does feel g (constant/g applyToFluid yes) its pressure
+// already holds the buoyancy, and the solid's share is the weight alone: pass fluidDensity 0.
 Eigen::Vector3d weightAndBuoyancy(const RigidBody& body, double fluidDensity, const Eigen::Vector3d& g);
 
 // The rates of (34)-(35) at `state` under `loads` (loads.force(), loads.moment() about the
