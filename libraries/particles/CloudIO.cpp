@@ -2,6 +2,7 @@
 
 #include "core/Error.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -17,6 +18,11 @@ std::vector<std::string> cloudFieldNames(CloudLayout layout)
   std::vector<std::string> names{"positions", "U", "p", "rho", "mass", "kind"};
   if (layout == CloudLayout::boundary) names.insert(names.end(), {"n", "dS", "bodyId"});
   return names;
+}
+
+std::vector<std::string> bodyFrameFieldNames()
+{
+  return {"bodyPosition", "bodyNormal"};
 }
 
 fs::path cloudPath(const fs::path& timeDir, std::string_view cloud)
@@ -68,6 +74,32 @@ void checkLength(const fs::path& file, std::size_t size, std::size_t expected, c
                                                             "particle");
 }
 
+// The body-frame files of a boundary cloud: both or neither; required by a solidSurface
+// particle (its world position and normal are rebuilt from them by the solver).
+template <class Real, class ReadVectors>
+void readBodyFrame(const fs::path& dir, ParticleStore<Real>& host, ReadVectors readVectors)
+{
+  const bool position = fs::is_regular_file(dir / "bodyPosition");
+  const bool normal = fs::is_regular_file(dir / "bodyNormal");
+  if (position != normal)
+    throw core::Error("missing field file " + (dir / (position ? "bodyNormal" : "bodyPosition")).string() +
+                      ": a boundary cloud's body-frame fields bodyPosition and bodyNormal come together");
+  if (position) {
+    host.setBodyFrame(true);
+    const auto v = host.view();
+    readVectors("bodyPosition", v.bodyPosition);
+    readVectors("bodyNormal", v.bodyNormal);
+    return;
+  }
+  const auto v = host.cview();
+  for (Index i = 0; i < v.n; ++i)
+    if (v.kind[i] == ParticleKind::solidSurface)
+      throw core::FatalIOError(core::SourceLocation{(dir / "kind").string()},
+                               "particle " + std::to_string(i) +
+                                   " is a solidSurface particle, but the cloud has no bodyPosition and bodyNormal "
+                                   "files (gcsphMeshSolids writes them)");
+}
+
 }  // namespace
 
 template <class Real>
@@ -100,6 +132,15 @@ void writeCloud(const fs::path& timeDir, std::string_view cloud, const ParticleS
     core::writeVectorField(dir / "n", widen<Real>(span(v.normal)), format, location);
     core::writeScalarField(dir / "dS", widen<Real>(span(v.area)), format, location);
     core::writeLabelField(dir / "bodyId", span(v.bodyId), format, location);
+    const bool hasSolids =
+        std::any_of(v.kind.data(), v.kind.data() + n, [](ParticleKind k) { return k == ParticleKind::solidSurface; });
+    if (hasSolids) {
+      if (!host.hasBodyFrame())
+        throw core::Error("cannot write cloud '" + std::string(cloud) + "' to " + dir.string() +
+                          ": it has solidSurface particles but no body-frame fields (bodyPosition, bodyNormal)");
+      core::writeVectorField(dir / "bodyPosition", widen<Real>(span(v.bodyPosition)), format, location);
+      core::writeVectorField(dir / "bodyNormal", widen<Real>(span(v.bodyNormal)), format, location);
+    }
   }
 }
 
@@ -173,6 +214,7 @@ ParticleStore<Real> readCloud(const fs::path& timeDir, std::string_view cloud, C
                                      " is not a body index (-1 for none, else 0, 1, ...)");
       v.bodyId[Index(i)] = bodyId[i];
     }
+    readBodyFrame(dir, host, [&](const char* name, parallel::Span<Vec3<Real>> dst) { readVectors(name, dst); });
   } else {
     for (std::size_t i = 0; i < n; ++i) {
       v.normal[Index(i)] = Vec3<Real>{};
@@ -190,6 +232,7 @@ ParticleStore<Real> readFluidAndBoundary(const fs::path& timeDir)
   const auto fluid = readCloud<Real>(timeDir, "fluid", CloudLayout::fluid);
   const auto boundary = readCloud<Real>(timeDir, "boundary", CloudLayout::boundary);
   ParticleStore<Real> all(parallel::Backend::cpu, fluid.size() + boundary.size());
+  all.setBodyFrame(boundary.hasBodyFrame());  // zeroed: fluid particles keep X = N = 0
   auto a = all.view();
   Index k = 0;
   for (const auto* cloud : {&fluid, &boundary}) {
@@ -204,6 +247,10 @@ ParticleStore<Real> readFluidAndBoundary(const fs::path& timeDir)
       a.normal[k] = c.normal[i];
       a.area[k] = c.area[i];
       a.bodyId[k] = c.bodyId[i];
+      if (cloud->hasBodyFrame()) {
+        a.bodyPosition[k] = c.bodyPosition[i];
+        a.bodyNormal[k] = c.bodyNormal[i];
+      }
     }
   }
   for (Index i = 0; i < fluid.size(); ++i)

@@ -13,6 +13,13 @@
 //   n          normal                   vectorField     boundary
 //   dS         area                     scalarField     boundary
 //   bodyId     bodyId                   labelField      boundary
+//   bodyPosition bodyPosition           vectorField     boundary, with solidSurface particles
+//   bodyNormal   bodyNormal             vectorField     boundary, with solidSurface particles
+//
+// The body-frame files (solids/RigidBody.hpp) belong to a boundary cloud that holds
+// solidSurface particles: they are written only then (so a fluid-only case's files are
+// what they were before solids existed), read when present (the store then has a body
+// frame, ParticleStore::setBodyFrame), and required when a solidSurface particle exists.
 //
 // Files hold double (OpenFOAM's scalar) whatever Real is: a float store is widened on
 // write, and a double file read into a float store is narrowed.
@@ -31,8 +38,11 @@ namespace gcsph::particles {
 // sets normal = 0, area = 0 and bodyId = -1.
 enum class CloudLayout { fluid, boundary };
 
-// The field file names of a layout, in the order of the table above.
+// The field file names of a layout, in the order of the table above (without the
+// body-frame files, which only some boundary clouds have).
 std::vector<std::string> cloudFieldNames(CloudLayout layout);
+// The body-frame files of a boundary cloud with solidSurface particles.
+std::vector<std::string> bodyFrameFieldNames();
 
 // The folder of a cloud: <timeDir>/lagrangian/<cloud>.
 std::filesystem::path cloudPath(const std::filesystem::path& timeDir, std::string_view cloud);
@@ -41,6 +51,8 @@ std::filesystem::path cloudPath(const std::filesystem::path& timeDir, std::strin
 // <timeDir>/lagrangian/<cloud>/, creating the folders. The headers' `location` is
 // "<timeName>/lagrangian/<cloud>"; timeName defaults to timeDir's last component (pass
 // the real time name when timeDir is a temporary folder that is renamed afterwards).
+// A boundary cloud with solidSurface particles also gets bodyPosition and bodyNormal;
+// core::Error if the store then has no body frame.
 template <class Real>
 void writeCloud(const std::filesystem::path& timeDir, std::string_view cloud, const ParticleStore<Real>& store,
                 CloudLayout layout, core::WriteFormat format, std::string_view timeName = {});
@@ -49,6 +61,9 @@ void writeCloud(const std::filesystem::path& timeDir, std::string_view cloud, co
 // core::Error naming the file when a field file of `layout` is missing, and a
 // core::FatalIOError naming it when a field's length differs from that of `positions`,
 // a kind is not 0..3, a bodyId is below -1, or (float stores) a value overflows float.
+// A boundary cloud's bodyPosition and bodyNormal are read when present (both or
+// neither; the store then has a body frame); a solidSurface particle without them is a
+// core::FatalIOError naming the kind file and the particle.
 template <class Real>
 ParticleStore<Real> readCloud(const std::filesystem::path& timeDir, std::string_view cloud, CloudLayout layout,
                               parallel::Backend space = parallel::Backend::cpu);
@@ -56,6 +71,7 @@ ParticleStore<Real> readCloud(const std::filesystem::path& timeDir, std::string_
 // The particles of a time folder in one host store, the fluid cloud first and then the
 // boundary cloud (the order the solver keeps and writes back). A fluid-cloud particle of
 // another kind, or a boundary-cloud particle of kind fluid, is an error naming the file.
+// The store has a body frame when the boundary cloud has one (fluid particles get 0).
 template <class Real>
 ParticleStore<Real> readFluidAndBoundary(const std::filesystem::path& timeDir);
 

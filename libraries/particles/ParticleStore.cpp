@@ -36,8 +36,8 @@ void gather(const parallel::Exec& exec, const parallel::DeviceArray<Index>& perm
 template <class Real>
 ParticleStore<Real>::ParticleStore(parallel::Backend space, Index n)
     : space_(space), position_(space), velocity_(space), normal_(space), rho_(space), p_(space), mass_(space),
-      area_(space), kind_(space), bodyId_(space), scratchVec_(space), scratchReal_(space), scratchKind_(space),
-      scratchLabel_(space)
+      area_(space), kind_(space), bodyId_(space), bodyPosition_(space), bodyNormal_(space), scratchVec_(space),
+      scratchReal_(space), scratchKind_(space), scratchLabel_(space)
 {
   resize(n);
 }
@@ -61,7 +61,27 @@ void ParticleStore<Real>::resize(Index n)
   area_.resize(n);
   kind_.resize(n);
   bodyId_.resize(n);
+  if (bodyFrame_) {
+    bodyPosition_.resize(n);
+    bodyNormal_.resize(n);
+  }
   n_ = n;
+}
+
+template <class Real>
+void ParticleStore<Real>::setBodyFrame(bool on)
+{
+  if (on == bodyFrame_) return;
+  bodyFrame_ = on;
+  if (on) {
+    bodyPosition_.resize(n_);
+    bodyNormal_.resize(n_);
+    bodyPosition_.zero();
+    bodyNormal_.zero();
+  } else {
+    bodyPosition_.release();
+    bodyNormal_.release();
+  }
 }
 
 template <class Real>
@@ -77,6 +97,9 @@ void ParticleStore<Real>::assign(const ParticleStore& src)
   area_.assign(src.area_);
   kind_.assign(src.kind_);
   bodyId_.assign(src.bodyId_);
+  bodyFrame_ = src.bodyFrame_;
+  bodyPosition_.assign(src.bodyPosition_);  // size 0 when src has no body frame
+  bodyNormal_.assign(src.bodyNormal_);
   n_ = src.n_;
 }
 
@@ -101,20 +124,26 @@ void ParticleStore<Real>::reorder(const parallel::Exec& exec, const Array<Index>
   detail::gather(exec, permutation, area_, scratchReal_);
   detail::gather(exec, permutation, kind_, scratchKind_);
   detail::gather(exec, permutation, bodyId_, scratchLabel_);
+  if (bodyFrame_) {
+    detail::gather(exec, permutation, bodyPosition_, scratchVec_);
+    detail::gather(exec, permutation, bodyNormal_, scratchVec_);
+  }
 }
 
 template <class Real>
 typename ParticleStore<Real>::View ParticleStore<Real>::view()
 {
-  return View{n_,           position_.view(), velocity_.view(), rho_.view(),   p_.view(),
-              mass_.view(), kind_.view(),     normal_.view(),   area_.view(), bodyId_.view()};
+  return View{n_,           position_.view(), velocity_.view(), rho_.view(),          p_.view(),
+              mass_.view(), kind_.view(),     normal_.view(),   area_.view(),         bodyId_.view(),
+              bodyPosition_.view(), bodyNormal_.view()};
 }
 
 template <class Real>
 typename ParticleStore<Real>::ConstView ParticleStore<Real>::view() const
 {
-  return ConstView{n_,            position_.cview(), velocity_.cview(), rho_.cview(),   p_.cview(),
-                   mass_.cview(), kind_.cview(),     normal_.cview(),   area_.cview(), bodyId_.cview()};
+  return ConstView{n_,            position_.cview(), velocity_.cview(), rho_.cview(),          p_.cview(),
+                   mass_.cview(), kind_.cview(),     normal_.cview(),   area_.cview(),         bodyId_.cview(),
+                   bodyPosition_.cview(), bodyNormal_.cview()};
 }
 
 template class ParticleStore<float>;

@@ -19,6 +19,16 @@
 //                             0 for fluid
 //   bodyId                    index of the rigid body of a solidSurface particle; -1 for
 //                             none (fluid, wall, symmetry)
+//   bodyPosition X_i [m]      a solidSurface particle's position in its body's frame, and
+//   bodyNormal   N_i [-]      its unit normal there (solids/RigidBody.hpp: x = position +
+//                             q X, n = q N, so world positions and normals never drift);
+//                             0 for the other kinds
+//
+// The two body-frame fields exist only in a store with a body frame (hasBodyFrame(),
+// switched on by setBodyFrame(true), e.g. when a cloud with solidSurface particles is
+// read): otherwise their arrays and spans have length 0, so that a fluid-only case
+// carries, copies and reorders nothing for them (DESIGN.md, "skip what a scene doesn't
+// need"). Kernels touch them only where solids exist.
 #include "parallel/DeviceArray.hpp"
 #include "parallel/Exec.hpp"
 #include "parallel/Index.hpp"
@@ -52,6 +62,8 @@ public:
     Span<Vec> normal;
     Span<Real> area;
     Span<std::int32_t> bodyId;
+    Span<Vec> bodyPosition;  // length 0 without a body frame
+    Span<Vec> bodyNormal;    // length 0 without a body frame
   };
   struct ConstView {
     Index n = 0;
@@ -64,6 +76,8 @@ public:
     Span<const Vec> normal;
     Span<const Real> area;
     Span<const std::int32_t> bodyId;
+    Span<const Vec> bodyPosition;  // length 0 without a body frame
+    Span<const Vec> bodyNormal;    // length 0 without a body frame
   };
 
   explicit ParticleStore(parallel::Backend space = parallel::Backend::cpu, Index n = 0);
@@ -79,8 +93,14 @@ public:
   void resize(Index n);
 
   // Copies every field of `src` (any memory space) into this store, in this store's
-  // memory space, resizing it to src.size().
+  // memory space, resizing it to src.size(); the body frame too (on or off as in src).
   void assign(const ParticleStore& src);
+
+  // Whether the store holds the body-frame fields bodyPosition and bodyNormal. Switching
+  // on sizes them to size() and zeroes them; switching off releases them. resize, assign
+  // and reorder then keep them with the other fields.
+  bool hasBodyFrame() const { return bodyFrame_; }
+  void setBodyFrame(bool on);
 
   // Gathers every field by `permutation`: particle i of the result is particle
   // permutation[i] of the store before the call (used to keep particles sorted by cell).
@@ -103,6 +123,8 @@ public:
   const Array<Vec>& normal() const { return normal_; }
   const Array<Real>& area() const { return area_; }
   const Array<std::int32_t>& bodyId() const { return bodyId_; }
+  const Array<Vec>& bodyPosition() const { return bodyPosition_; }  // size 0 without a body frame
+  const Array<Vec>& bodyNormal() const { return bodyNormal_; }      // size 0 without a body frame
 
 private:
   parallel::Backend space_;
@@ -111,6 +133,8 @@ private:
   Array<Real> rho_, p_, mass_, area_;
   Array<ParticleKind> kind_;
   Array<std::int32_t> bodyId_;
+  bool bodyFrame_ = false;
+  Array<Vec> bodyPosition_, bodyNormal_;
   // Scratch for reorder, one per element type, kept between calls so that a periodic
   // re-sort allocates nothing; empty (size 0) outside reorder, so copies stay cheap.
   Array<Vec> scratchVec_;

@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -52,6 +54,10 @@ void roundTrip(const fs::path& timeDir, CloudLayout layout, WriteFormat format, 
   for (const auto& e : fs::directory_iterator(cloudPath(timeDir, cloud))) files.push_back(e.path().filename());
   std::sort(files.begin(), files.end());
   auto expectedFiles = cloudFieldNames(layout);
+  // filledHostStore has solidSurface particles (kind 3) from n = 4 on: their boundary
+  // cloud carries the body frame.
+  if (layout == CloudLayout::boundary && n > 3)
+    for (const auto& f : bodyFrameFieldNames()) expectedFiles.push_back(f);
   std::sort(expectedFiles.begin(), expectedFiles.end());
   EXPECT_EQ(files, expectedFiles);
 
@@ -59,6 +65,7 @@ void roundTrip(const fs::path& timeDir, CloudLayout layout, WriteFormat format, 
   EXPECT_EQ(read.space(), space);
   ASSERT_EQ(read.size(), n);
   const ParticleStore<Real> host(read, Backend::cpu);
+  EXPECT_EQ(host.hasBodyFrame(), layout == CloudLayout::boundary && n > 3);
   if (layout == CloudLayout::boundary) {
     for (Index i = 0; i < n; ++i) test::expectParticle(host, i, i);
   } else {
@@ -270,6 +277,105 @@ TEST(CloudIO, FluidAndBoundaryReadIntoOneStoreFluidFirst)
     FAIL() << "no error";
   } catch (const core::Error& e) {
     EXPECT_EQ(std::string(e.what()), cloudPath(t, "boundary").string() + ": particle 3 is of kind fluid (0)");
+  }
+}
+
+TEST(CloudIO, BodyFrameFilesOnlyWithSolidSurfaceParticles)
+{
+  ScratchCase scratch;
+  // Walls only: no body-frame files, with or without a body frame in the store, and the
+  // files are byte for byte those of a store that never had one (fluid-only cases).
+  auto walls = test::filledHostStore<double>(6);
+  for (Index i = 0; i < walls.size(); ++i) walls.view().kind[i] = ParticleKind::wall;
+  ParticleStore<double> plain(walls, Backend::cpu);
+  plain.setBodyFrame(false);
+  writeCloud(scratch.root() / "1", "boundary", walls, CloudLayout::boundary, WriteFormat::ascii, "1");
+  writeCloud(scratch.root() / "2", "boundary", plain, CloudLayout::boundary, WriteFormat::ascii, "1");
+  for (const auto& f : cloudFieldNames(CloudLayout::boundary)) {
+    const auto read = [&](const char* t) {
+      std::ifstream in(cloudPath(scratch.root() / t, "boundary") / f, std::ios::binary);
+      return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    EXPECT_EQ(read("1"), read("2")) << f;
+  }
+  for (const auto& f : bodyFrameFieldNames()) {
+    EXPECT_FALSE(fs::exists(cloudPath(scratch.root() / "1", "boundary") / f)) << f;
+    EXPECT_FALSE(fs::exists(cloudPath(scratch.root() / "2", "boundary") / f)) << f;
+  }
+  EXPECT_FALSE(readCloud<double>(scratch.root() / "1", "boundary", CloudLayout::boundary).hasBodyFrame());
+
+  // A fluid cloud never gets them, whatever its kinds.
+  writeCloud(scratch.root() / "3", "fluid", test::filledHostStore<double>(6), CloudLayout::fluid, WriteFormat::ascii);
+  EXPECT_FALSE(fs::exists(cloudPath(scratch.root() / "3", "fluid") / "bodyPosition"));
+}
+
+TEST(CloudIO, SolidSurfaceParticlesNeedTheBodyFrame)
+{
+  ScratchCase scratch;
+  const fs::path t = scratch.root() / "0";
+  ParticleStore<double> s = test::filledHostStore<double>(5);  // particle 3 is a solidSurface particle
+  ParticleStore<double> noFrame(s, Backend::cpu);
+  noFrame.setBodyFrame(false);
+  try {
+    writeCloud(t, "boundary", noFrame, CloudLayout::boundary, WriteFormat::ascii);
+    FAIL() << "expected an Error";
+  } catch (const core::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("has solidSurface particles but no body-frame fields"), std::string::npos)
+        << e.what();
+  }
+
+  writeCloud(t, "boundary", s, CloudLayout::boundary, WriteFormat::binary);
+  fs::remove(cloudPath(t, "boundary") / "bodyNormal");
+  try {
+    readCloud<double>(t, "boundary", CloudLayout::boundary);
+    FAIL() << "expected an Error";
+  } catch (const core::Error& e) {
+    EXPECT_EQ(std::string(e.what()), "missing field file " + (cloudPath(t, "boundary") / "bodyNormal").string() +
+                                         ": a boundary cloud's body-frame fields bodyPosition and bodyNormal come "
+                                         "together");
+  }
+  fs::remove(cloudPath(t, "boundary") / "bodyPosition");
+  try {
+    readCloud<double>(t, "boundary", CloudLayout::boundary);
+    FAIL() << "expected a FatalIOError";
+  } catch (const core::FatalIOError& e) {
+    EXPECT_EQ(e.where().file, (cloudPath(t, "boundary") / "kind").string());
+    EXPECT_EQ(e.message(), "particle 3 is a solidSurface particle, but the cloud has no bodyPosition and bodyNormal "
+                           "files (gcsphMeshSolids writes them)");
+  }
+
+  // A wrong length is named like any other field's.
+  writeCloud(t, "boundary", s, CloudLayout::boundary, WriteFormat::ascii);
+  const fs::path x = cloudPath(t, "boundary") / "bodyPosition";
+  core::writeVectorField(x, std::vector<core::Vector>(4, core::Vector{0, 0, 0}), WriteFormat::ascii);
+  try {
+    readCloud<double>(t, "boundary", CloudLayout::boundary);
+    FAIL() << "expected a FatalIOError";
+  } catch (const core::FatalIOError& e) {
+    EXPECT_EQ(e.where().file, x.string());
+  }
+}
+
+TEST(CloudIO, FluidAndBoundaryKeepTheBodyFrame)
+{
+  ScratchCase scratch;
+  const fs::path t = scratch.root() / "0";
+  auto fluid = test::filledHostStore<double>(3);
+  for (Index i = 0; i < fluid.size(); ++i) fluid.view().kind[i] = ParticleKind::fluid;
+  auto boundary = test::filledHostStore<double>(4);
+  for (Index i = 0; i < boundary.size(); ++i) boundary.view().kind[i] = ParticleKind::solidSurface;
+  writeCloud(t, "fluid", fluid, CloudLayout::fluid, WriteFormat::ascii);
+  writeCloud(t, "boundary", boundary, CloudLayout::boundary, WriteFormat::ascii);
+  const auto all = readFluidAndBoundary<double>(t);
+  ASSERT_TRUE(all.hasBodyFrame());
+  const auto v = all.cview();
+  for (Index i = 0; i < 3; ++i) {
+    EXPECT_EQ(v.bodyPosition[i], (Vec3<double>{}));
+    EXPECT_EQ(v.bodyNormal[i], (Vec3<double>{}));
+  }
+  for (Index i = 0; i < 4; ++i) {
+    EXPECT_EQ(v.bodyPosition[3 + i], boundary.cview().bodyPosition[i]);
+    EXPECT_EQ(v.bodyNormal[3 + i], boundary.cview().bodyNormal[i]);
   }
 }
 

@@ -9,8 +9,9 @@
 
 namespace gcsph::test {
 
-// The value of every field of particle `id`, exactly representable in float (multiples
-// of 1/4 below 2^20), so float and double stores compare exactly after conversions.
+// The value of every field of particle `id` (the body-frame fields where the store has
+// them), exactly representable in float (multiples of 1/4 below 2^20), so float and
+// double stores compare exactly after conversions.
 template <class Real>
 void fillParticle(typename particles::ParticleStore<Real>::View v, Index i, Index id)
 {
@@ -24,21 +25,29 @@ void fillParticle(typename particles::ParticleStore<Real>::View v, Index i, Inde
   v.normal[i] = Vec3<Real>{Real(0), Real(id % 2), Real(1 - id % 2)};
   v.area[i] = Real(0.0625) * Real(id % 5);
   v.bodyId[i] = id % 3 - 1;
+  if (v.bodyPosition.size() > 0) {
+    v.bodyPosition[i] = Vec3<Real>{Real(-0.5) * s, Real(4), s + Real(0.75)};
+    v.bodyNormal[i] = Vec3<Real>{Real(1 - id % 2), Real(0), Real(id % 2)};
+  }
 }
 
+// A store of n filled particles, with a body frame (so that every field is exercised).
 template <class Real>
 particles::ParticleStore<Real> filledHostStore(Index n)
 {
   particles::ParticleStore<Real> store(parallel::Backend::cpu, n);
+  store.setBodyFrame(true);
   for (Index i = 0; i < n; ++i) fillParticle<Real>(store.view(), i, i);
   return store;
 }
 
-// Checks that particle i of `host` (a CPU store) holds the values of particle `id`.
+// Checks that particle i of `host` (a CPU store) holds the values of particle `id`, the
+// body-frame fields too where `host` has them.
 template <class Real>
 void expectParticle(const particles::ParticleStore<Real>& host, Index i, Index id)
 {
   particles::ParticleStore<Real> expected(parallel::Backend::cpu, 1);
+  expected.setBodyFrame(host.hasBodyFrame());
   fillParticle<Real>(expected.view(), 0, id);
   const auto e = expected.cview();
   const auto v = host.cview();
@@ -51,6 +60,10 @@ void expectParticle(const particles::ParticleStore<Real>& host, Index i, Index i
   EXPECT_EQ(v.normal[i], e.normal[0]) << "particle " << i;
   EXPECT_EQ(v.area[i], e.area[0]) << "particle " << i;
   EXPECT_EQ(v.bodyId[i], e.bodyId[0]) << "particle " << i;
+  if (host.hasBodyFrame()) {
+    EXPECT_EQ(v.bodyPosition[i], e.bodyPosition[0]) << "particle " << i;
+    EXPECT_EQ(v.bodyNormal[i], e.bodyNormal[0]) << "particle " << i;
+  }
 }
 
 }  // namespace gcsph::test

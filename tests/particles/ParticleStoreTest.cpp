@@ -38,6 +38,9 @@ void expectAllFieldsSized(const ParticleStore<Real>& s, Index n)
   EXPECT_EQ(s.normal().size(), n);
   EXPECT_EQ(s.area().size(), n);
   EXPECT_EQ(s.bodyId().size(), n);
+  EXPECT_EQ(s.bodyPosition().size(), s.hasBodyFrame() ? n : 0);
+  EXPECT_EQ(s.bodyNormal().size(), s.hasBodyFrame() ? n : 0);
+  EXPECT_EQ(s.view().bodyPosition.size(), s.hasBodyFrame() ? n : 0);
   EXPECT_EQ(s.view().n, n);
 }
 
@@ -154,6 +157,40 @@ TEST(ParticleStore, ViewSpansPointIntoTheArrays)
   EXPECT_EQ(v.kind.size(), 7);
   v.rho[6] = 998.0f;
   EXPECT_EQ(s.rho().toHost()[6], 998.0f);
+}
+
+// A fluid-only store carries no body-frame fields: length 0 through resize, copies and
+// reorder; switched on they are zero, follow resize, and switched off they are released.
+TEST_P(ParticleStoreTest, BodyFrameFieldsExistOnlyWhenSwitchedOn)
+{
+  ParticleStore<double> s(space(), 6);
+  EXPECT_FALSE(s.hasBodyFrame());
+  expectAllFieldsSized(s, 6);
+  s.resize(9);
+  expectAllFieldsSized(s, 9);
+  std::vector<Index> perm{8, 7, 6, 5, 4, 3, 2, 1, 0};
+  s.reorder(exec(), DeviceArray<Index>(space(), perm));
+  parallel::synchronize(exec());
+  expectAllFieldsSized(s, 9);
+  const ParticleStore<double> copy(s, space());
+  EXPECT_FALSE(copy.hasBodyFrame());
+  expectAllFieldsSized(copy, 9);
+
+  s.setBodyFrame(true);
+  expectAllFieldsSized(s, 9);
+  for (const auto& x : s.bodyPosition().toHost()) EXPECT_EQ(x, (Vec3<double>{}));
+  for (const auto& x : s.bodyNormal().toHost()) EXPECT_EQ(x, (Vec3<double>{}));
+  s.resize(12);
+  expectAllFieldsSized(s, 12);
+  ParticleStore<double> other(Backend::cpu, 2);
+  other.assign(s);  // the flag travels with the data
+  EXPECT_TRUE(other.hasBodyFrame());
+  expectAllFieldsSized(other, 12);
+  s.setBodyFrame(false);
+  expectAllFieldsSized(s, 12);
+  other.assign(s);
+  EXPECT_FALSE(other.hasBodyFrame());
+  expectAllFieldsSized(other, 12);
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, ParticleStoreTest, ::testing::ValuesIn(test::allBackends()),
