@@ -1,6 +1,7 @@
 #include "particles/CloudIO.hpp"
 
 #include "core/Error.hpp"
+#include "particles/ParticleSelection.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -231,28 +232,8 @@ ParticleStore<Real> readFluidAndBoundary(const fs::path& timeDir)
 {
   const auto fluid = readCloud<Real>(timeDir, "fluid", CloudLayout::fluid);
   const auto boundary = readCloud<Real>(timeDir, "boundary", CloudLayout::boundary);
-  ParticleStore<Real> all(parallel::Backend::cpu, fluid.size() + boundary.size());
-  all.setBodyFrame(boundary.hasBodyFrame());  // zeroed: fluid particles keep X = N = 0
-  auto a = all.view();
-  Index k = 0;
-  for (const auto* cloud : {&fluid, &boundary}) {
-    const auto c = cloud->view();
-    for (Index i = 0; i < c.n; ++i, ++k) {
-      a.position[k] = c.position[i];
-      a.velocity[k] = c.velocity[i];
-      a.rho[k] = c.rho[i];
-      a.p[k] = c.p[i];
-      a.mass[k] = c.mass[i];
-      a.kind[k] = c.kind[i];
-      a.normal[k] = c.normal[i];
-      a.area[k] = c.area[i];
-      a.bodyId[k] = c.bodyId[i];
-      if (cloud->hasBodyFrame()) {
-        a.bodyPosition[k] = c.bodyPosition[i];
-        a.bodyNormal[k] = c.bodyNormal[i];
-      }
-    }
-  }
+  ParticleStore<Real> all = concatenate<Real>({&fluid, &boundary});  // body frame if the boundary has one
+  const auto a = all.cview();
   for (Index i = 0; i < fluid.size(); ++i)
     if (a.kind[i] != ParticleKind::fluid)
       throw core::Error(cloudPath(timeDir, "fluid").string() + ": particle " + std::to_string(i) +

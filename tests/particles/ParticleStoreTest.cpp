@@ -1,5 +1,7 @@
 #include "particles/ParticleStore.hpp"
 
+#include "particles/ParticleSelection.hpp"
+
 #include "common/Backends.hpp"
 #include "ParticleFill.hpp"
 
@@ -191,6 +193,30 @@ TEST_P(ParticleStoreTest, BodyFrameFieldsExistOnlyWhenSwitchedOn)
   other.assign(s);
   EXPECT_FALSE(other.hasBodyFrame());
   expectAllFieldsSized(other, 12);
+}
+
+TEST(ParticleSelection, SelectAndConcatenateKeepEveryField)
+{
+  const auto filled = test::filledHostStore<double>(10);  // with a body frame
+  const auto picked = selectParticles(filled, {7, 2, 2});
+  ASSERT_EQ(picked.size(), 3);
+  EXPECT_TRUE(picked.hasBodyFrame());
+  test::expectParticle(picked, 0, 7);
+  test::expectParticle(picked, 1, 2);
+  test::expectParticle(picked, 2, 2);
+  EXPECT_THROW(selectParticles(filled, {10}), std::invalid_argument);
+
+  ParticleStore<double> plain(filled, Backend::cpu);
+  plain.setBodyFrame(false);
+  const auto joined = concatenate<double>({&plain, &picked});
+  ASSERT_EQ(joined.size(), 13);
+  ASSERT_TRUE(joined.hasBodyFrame());
+  for (Index i = 0; i < 10; ++i) {
+    EXPECT_EQ(joined.cview().position[i], filled.cview().position[i]);
+    EXPECT_EQ(joined.cview().bodyPosition[i], (Vec3<double>{}));  // the part without a body frame
+  }
+  test::expectParticle(joined, 10, 7);
+  EXPECT_FALSE(concatenate<double>({&plain, &plain}).hasBodyFrame());
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, ParticleStoreTest, ::testing::ValuesIn(test::allBackends()),

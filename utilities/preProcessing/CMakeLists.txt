@@ -1,2 +1,3 @@
+add_subdirectory(gcsphMeshSolids)
 add_subdirectory(gcsphFillFluid)
 add_subdirectory(gcsphCheckParticles)

@@ -1,3 +1,3 @@
 gcsph_add_executable(gcsphFillFluid
   SOURCES gcsphFillFluid.cpp
-  DEPENDS gcsph::geometry gcsph::particles gcsph::core)
+  DEPENDS gcsph::solids gcsph::geometry gcsph::particles gcsph::core)

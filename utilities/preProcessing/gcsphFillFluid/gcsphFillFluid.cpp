@@ -9,6 +9,16 @@
 // gets the mass rho0 delta0^3, density rho0 and pressure 0 (NUMERICS.md, Notation).
 // 0/ is written under a temporary name and renamed when complete; an existing 0/ is only
 // replaced with -overwrite.
+//
+// With rigid bodies (constant/solidsDict exists), gcsphMeshSolids runs first: it writes
+// 0/solids and the bodies' solidSurface particles to 0/lagrangian/boundary. This fill then
+// requires both (and that 0/solids matches solidsDict), removes every lattice particle
+// closer than the fluid gap delta0/2 to a body (solids/FluidCarving.hpp: the gap the
+// lattice keeps at the walls), and writes the boundary cloud as the wall and symmetry
+// layer followed by the solidSurface particles it found, unchanged (so running it again,
+// with -overwrite, gives the same 0/), and 0/solids as it was. A 0/ holding only
+// gcsphMeshSolids' output is replaced without -overwrite; one with a fluid cloud needs it.
+// Without constant/solidsDict nothing of this happens.
 #include "core/Banner.hpp"
 #include "core/CaseDirectory.hpp"
 #include "core/CommandLine.hpp"
@@ -18,9 +28,16 @@
 #include "geometry/BoxDomainReader.hpp"
 #include "geometry/BoxLattice.hpp"
 #include "particles/CloudIO.hpp"
+#include "particles/ParticleSelection.hpp"
 #include "particles/ParticleStore.hpp"
+#include "solids/FluidCarving.hpp"
+#include "solids/PlacedBody.hpp"
+#include "solids/SolidsDict.hpp"
+#include "solids/SolidsState.hpp"
 
+#include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 using namespace gcsph;
@@ -59,6 +76,56 @@ std::string vec(const Vec3d& x)
   return os.str();
 }
 
+// What gcsphMeshSolids left in 0/: the bodies (solidsDict, checked against 0/solids) and
+// their surface particles.
+struct Solids {
+  solids::SolidsDict dict;
+  Store surface{parallel::Backend::cpu, 0};  // the solidSurface particles of 0/lagrangian/boundary
+};
+
+Solids readSolids(const core::CaseDirectory& caseDir)
+{
+  Solids s;
+  s.dict = solids::readSolidsDict(caseDir);
+  const std::filesystem::path zero = caseDir.timePath("0");
+  const std::filesystem::path stateFile = solids::solidsStatePath(zero);
+  const std::string meshFirst = "run gcsphMeshSolids first (it writes the bodies of " + s.dict.file + " to 0/)";
+  if (!std::filesystem::is_regular_file(stateFile))
+    throw core::Error(s.dict.file + " exists but " + stateFile.string() + " does not: " + meshFirst);
+  const std::vector<solids::BodyRecord> state = solids::readSolidsState(stateFile);
+  const auto stale = [&](const std::string& why) {
+    return core::Error(stateFile.string() + " does not match " + s.dict.file + " (" + why +
+                       "): run gcsphMeshSolids -overwrite again");
+  };
+  if (state.size() != s.dict.bodies.size())
+    throw stale(std::to_string(state.size()) + " bodies against " + std::to_string(s.dict.bodies.size()));
+  for (std::size_t b = 0; b < state.size(); ++b) {
+    const solids::RigidBody& d = s.dict.bodies[b].body;
+    const solids::RigidBody& r = state[b].body;
+    if (r.name != d.name) throw stale("body " + std::to_string(b) + " is '" + r.name + "', not '" + d.name + "'");
+    if (r.state.position != d.state.position || !r.state.orientation.coeffs().isApprox(d.state.orientation.coeffs(), 1e-14) ||
+        r.volume != d.volume || r.density != d.density)
+      throw stale("body '" + d.name + "' has another shape, density or pose");
+  }
+
+  if (!std::filesystem::is_regular_file(particles::cloudPath(zero, "boundary") / "positions"))
+    throw core::Error("no " + particles::cloudPath(zero, "boundary").string() + ": " + meshFirst);
+  const Store boundary = particles::readCloud<double>(zero, "boundary", particles::CloudLayout::boundary);
+  const auto v = boundary.cview();
+  std::vector<Index> keep;
+  for (Index i = 0; i < v.n; ++i) {
+    if (v.kind[i] != particles::ParticleKind::solidSurface) continue;
+    if (v.bodyId[i] < 0 || std::size_t(v.bodyId[i]) >= s.dict.bodies.size())
+      throw stale("surface particle " + std::to_string(i) + " of the boundary cloud has bodyId " +
+                  std::to_string(v.bodyId[i]));
+    keep.push_back(i);
+  }
+  if (keep.empty())
+    throw core::Error(particles::cloudPath(zero, "boundary").string() + " holds no solidSurface particle: " + meshFirst);
+  s.surface = particles::selectParticles(boundary, keep);
+  return s;
+}
+
 int run(int argc, char* argv[])
 {
   core::CommandLine cl("gcsphFillFluid",
@@ -88,8 +155,14 @@ int run(int argc, char* argv[])
       core::parseWriteFormat(particleDict.getEnumOrDefault("writeFormat", {"ascii", "binary"}, "binary"));
 
   const std::filesystem::path zero = caseDir.timePath("0");
-  if (std::filesystem::exists(zero) && !cl.given("overwrite"))
-    throw core::Error(zero.string() + " exists: gcsphFillFluid does not replace it unless given -overwrite");
+  const bool withSolids = std::filesystem::exists(solids::solidsDictPath(caseDir));
+  // With solids, 0/ holds gcsphMeshSolids' output: replaced freely until it has fluid.
+  const bool filled = withSolids ? std::filesystem::exists(particles::cloudPath(zero, "fluid"))
+                                 : std::filesystem::exists(zero);
+  if (filled && !cl.given("overwrite"))
+    throw core::Error((withSolids ? particles::cloudPath(zero, "fluid") : zero).string() +
+                      " exists: gcsphFillFluid does not replace it unless given -overwrite");
+  const std::optional<Solids> bodies = withSolids ? std::optional<Solids>(readSolids(caseDir)) : std::nullopt;
 
   // Errors of the layout are reported at the entry that caused them: delta0 (not dividing
   // the box) or fluidRegions (overlap, outside the box, empty).
@@ -103,8 +176,22 @@ int run(int argc, char* argv[])
     }
   };
   const geometry::BoundaryLayer layer = at("delta0", [&] { return geometry::boundaryLayer(domain, delta0); });
-  const geometry::FluidLattice lattice =
+  geometry::FluidLattice lattice =
       at("fluidRegions", [&] { return geometry::fillFluidRegions(domain, regions, delta0); });
+  std::optional<solids::FluidCarving> carving;
+  if (bodies) {
+    std::vector<solids::PlacedBody> placed;
+    for (const auto& b : bodies->dict.bodies) placed.emplace_back(b);
+    carving = solids::carveFluid(lattice.position, placed, solids::fluidGap(delta0));
+    geometry::FluidLattice kept;
+    for (std::size_t i = 0; i < lattice.position.size(); ++i) {
+      if (!carving->keep[i]) continue;
+      kept.position.push_back(lattice.position[i]);
+      kept.velocity.push_back(lattice.velocity[i]);
+      kept.region.push_back(lattice.region[i]);
+    }
+    lattice = std::move(kept);
+  }
 
   const double mass = rho0 * delta0 * delta0 * delta0;
   const Store fluid = makeStore(lattice.position, lattice.velocity,
@@ -113,12 +200,16 @@ int run(int argc, char* argv[])
   for (const auto k : layer.kind)
     boundaryKinds.push_back(k == geometry::BoundarySiteKind::wall ? particles::ParticleKind::wall
                                                                   : particles::ParticleKind::symmetry);
-  const Store boundary =
+  const Store layerStore =
       makeStore(layer.position, layer.velocity, boundaryKinds, rho0, mass, &layer.normal, &layer.area);
+  // With bodies: the walls, then the bodies' surface particles (walls get X = N = 0).
+  const Store boundary = bodies ? particles::concatenate<double>({&layerStore, &bodies->surface}) : layerStore;
 
   core::TimeFolderWriter writer(caseDir, "0");
   particles::writeCloud(writer.path(), "fluid", fluid, particles::CloudLayout::fluid, format, "0");
   particles::writeCloud(writer.path(), "boundary", boundary, particles::CloudLayout::boundary, format, "0");
+  if (bodies)  // as gcsphMeshSolids wrote it
+    std::filesystem::copy_file(solids::solidsStatePath(zero), solids::solidsStatePath(writer.path()));
   writer.commit();
 
   std::size_t walls = 0, symmetries = 0;
@@ -126,6 +217,7 @@ int run(int argc, char* argv[])
   log.settings("Settings of system/particleDict", particleDict.settingsUsed());
   log.settings("Settings of constant/boundaryConditions", boundaryConditions.settingsUsed());
   log.settings("Settings of constant/transportProperties", transport.settingsUsed());
+  if (bodies) log.settings("Settings of constant/solidsDict", bodies->dict.settings);
   log.info("Domain " + vec(domain.min) + " - " + vec(domain.max) + ", delta0 " + (std::ostringstream() << delta0).str());
   for (int f = 0; f < 6; ++f)
     log.info("  face " + std::string(geometry::faceNames[f]) + ": " +
@@ -136,7 +228,17 @@ int run(int argc, char* argv[])
   log.info("  fluid     " + std::to_string(lattice.position.size()));
   log.info("  wall      " + std::to_string(walls));
   log.info("  symmetry  " + std::to_string(symmetries));
-  log.info("  total     " + std::to_string(lattice.position.size() + layer.position.size()));
+  if (bodies) {
+    log.info("  solid     " + std::to_string(bodies->surface.size()) + " (from gcsphMeshSolids, kept)");
+    log.info("  total     " + std::to_string(lattice.position.size() + layer.position.size() + bodies->surface.size()));
+    log.info("Fluid particles closer than the gap delta0/2 = " +
+             (std::ostringstream() << solids::fluidGap(delta0)).str() + " to a body removed: " +
+             std::to_string(carving->removed()));
+    for (std::size_t b = 0; b < bodies->dict.bodies.size(); ++b)
+      log.info("  body '" + bodies->dict.bodies[b].body.name + "' removed " + std::to_string(carving->removedByBody[b]));
+  } else {
+    log.info("  total     " + std::to_string(lattice.position.size() + layer.position.size()));
+  }
   log.info("End");
   return 0;
 }

@@ -1,0 +1,75 @@
+#include "io/SurfaceVtp.hpp"
+
+#include "core/Error.hpp"
+#include "io/AtomicFile.hpp"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <system_error>
+
+namespace gcsph::io {
+
+void writeSurfaceVtp(const std::filesystem::path& file, const SurfacePolygons& surface)
+{
+  const auto np = static_cast<std::int64_t>(surface.points.size());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(np);
+  for (vtkIdType i = 0; i < np; ++i) points->SetPoint(i, surface.points[std::size_t(i)].data());
+
+  vtkNew<vtkCellArray> polys;
+  for (std::size_t c = 0; c < surface.polygons.size(); ++c) {
+    const auto& poly = surface.polygons[c];
+    if (poly.size() < 3)
+      throw core::Error("cannot write " + file.string() + ": polygon " + std::to_string(c) + " has " +
+                        std::to_string(poly.size()) + " points (at least 3)");
+    std::vector<vtkIdType> ids;
+    for (const std::int64_t k : poly) {
+      if (k < 0 || k >= np)
+        throw core::Error("cannot write " + file.string() + ": polygon " + std::to_string(c) + " names point " +
+                          std::to_string(k) + " of " + std::to_string(np));
+      ids.push_back(static_cast<vtkIdType>(k));
+    }
+    polys->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+  }
+
+  vtkNew<vtkPolyData> data;
+  data->SetPoints(points);
+  data->SetPolys(polys);
+  for (const auto& [name, values] : surface.cellScalars) {
+    if (values.size() != surface.polygons.size())
+      throw core::Error("cannot write " + file.string() + ": cell array '" + name + "' has " +
+                        std::to_string(values.size()) + " values for " + std::to_string(surface.polygons.size()) +
+                        " polygons");
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name.c_str());
+    a->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
+    for (std::size_t i = 0; i < values.size(); ++i) a->SetValue(static_cast<vtkIdType>(i), values[i]);
+    data->GetCellData()->AddArray(a);
+  }
+
+  std::error_code ec;
+  std::filesystem::create_directories(file.parent_path(), ec);
+  if (ec) throw core::Error("cannot create the folder " + file.parent_path().string() + ": " + ec.message());
+  const std::filesystem::path tmp = temporaryPathFor(file);
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetFileName(tmp.c_str());
+  writer->SetInputData(data);
+  writer->SetDataModeToAppended();
+  writer->EncodeAppendedDataOff();  // raw binary, not base64
+  writer->SetCompressorTypeToNone();
+  writer->SetByteOrderToLittleEndian();
+  if (writer->Write() != 1) {
+    std::filesystem::remove(tmp, ec);
+    throw core::Error("VTK could not write " + file.string() + " (disk full or folder not writable?)");
+  }
+  commitTemporary(tmp, file);
+}
+
+}  // namespace gcsph::io

@@ -1,0 +1,200 @@
+#include "solids/SolidsDict.hpp"
+
+#include "core/Error.hpp"
+#include "geometry/Sphere.hpp"
+#include "solids/PrescribedTable.hpp"
+#include "solids/ShapeDictionary.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+namespace gcsph::solids {
+
+namespace {
+
+std::string number(double v)
+{
+  std::ostringstream os;
+  os.precision(10);
+  os << v;
+  return os.str();
+}
+
+std::string scoped(const core::Dictionary& d, const std::string& key)
+{
+  return d.scope().empty() ? key : d.scope() + "/" + key;
+}
+
+const core::SourceLocation& whereOf(const core::Dictionary& d, const std::string& key)
+{
+  const core::DictionaryEntry* e = d.findEntry(key);
+  return e ? e->where : d.where();
+}
+
+Eigen::Vector3d vector3(const std::array<double, 3>& a)
+{
+  return {a[0], a[1], a[2]};
+}
+
+Eigen::Vector3d vectorOr(const core::Dictionary& d, const std::string& key, const Eigen::Vector3d& fallback)
+{
+  return vector3(d.getOrDefault<std::array<double, 3>>(key, {fallback.x(), fallback.y(), fallback.z()}));
+}
+
+// `orientation { axis (..); angle deg; }`: the rotation body -> world (SolidsDict.hpp).
+Eigen::Quaterniond readOrientation(const core::Dictionary& body, const std::string& name)
+{
+  if (!body.found("orientation")) return Eigen::Quaterniond::Identity();
+  const core::Dictionary& o = body.subDict("orientation");
+  o.checkKeys({"axis", "angle"});
+  const Eigen::Vector3d axis = vector3(o.get<std::array<double, 3>>("axis"));
+  const double angle = o.get<double>("angle");
+  if (!(axis.norm() > 0.0))
+    throw core::FatalIOError(whereOf(o, "axis"), "body '" + name + "': the rotation axis must not be zero",
+                             scoped(o, "axis"));
+  return Eigen::Quaterniond(Eigen::AngleAxisd(angle * std::numbers::pi / 180.0, axis.normalized())).normalized();
+}
+
+// motion, velocity and angularVelocity (SolidsDict.hpp, Motion).
+void readMotion(const core::Dictionary& d, const std::string& name, RigidBody& b)
+{
+  const core::DictionaryEntry* motionEntry = d.findEntry("motion");
+  const core::Dictionary* motionDict = motionEntry && motionEntry->isDict() ? &d.subDict("motion") : nullptr;
+  std::string mode;
+  if (motionDict) {
+    mode = motionDict->getEnum("type", {"free", "fixed", "prescribed"});
+    if (mode == "prescribed")
+      motionDict->checkKeys({"type", "times", "velocity", "angularVelocity"});
+    else
+      motionDict->checkKeys({"type"});
+  } else {
+    mode = d.getEnumOrDefault("motion", {"free", "fixed", "prescribed"}, "free");
+  }
+  b.motion = motionFromName(mode);
+  const bool table = motionDict && motionDict->found("times");
+  if (table) {
+    for (const char* key : {"velocity", "angularVelocity"})
+      if (d.found(key))
+        throw core::FatalIOError(whereOf(d, key),
+                                 "body '" + name + "': a prescribed motion with a table takes the velocity and angular "
+                                 "velocity from the table; remove " + std::string(key),
+                                 scoped(d, key));
+    b.prescribed = readPrescribedMotion(*motionDict, name);
+    const PrescribedVelocity v0 = prescribedAt(b.prescribed, 0.0, name);
+    b.state.velocity = v0.velocity;
+    b.state.angularVelocity = v0.angularVelocity;
+    return;
+  }
+  b.state.velocity = vectorOr(d, "velocity", Eigen::Vector3d::Zero());
+  b.state.angularVelocity = vectorOr(d, "angularVelocity", Eigen::Vector3d::Zero());
+  if (b.motion == BodyMotion::fixed) {
+    for (const char* key : {"velocity", "angularVelocity"})
+      if (d.found(key) && !vector3(d.get<std::array<double, 3>>(key)).isZero(0.0))
+        throw core::FatalIOError(whereOf(d, key), "body '" + name + "': a fixed body cannot have a non-zero " + key,
+                                 scoped(d, key));
+  }
+  if (b.motion == BodyMotion::prescribed)  // constant velocity: one row
+    b.prescribed = PrescribedMotion{{0.0}, {b.state.velocity}, {b.state.angularVelocity}};
+}
+
+BodyDefinition readBody(const core::Dictionary& d, const std::string& name, const Eigen::Vector3d& gravity,
+                        const core::Dictionary& top, const std::filesystem::path& caseRoot)
+{
+  d.checkKeys({"shape", "density", "position", "orientation", "velocity", "angularVelocity", "motion",
+               "characteristicLength", "projectedAreaDirection"});
+  BodyDefinition def;
+  def.where = d.where();
+  RigidBody& b = def.body;
+  b.name = name;
+
+  const ShapeDefinition shape = readShape(d.subDict("shape"), name, caseRoot);
+  def.shapeType = shape.type;
+  def.shape = shape.shape;
+
+  b.density = d.get<double>("density");
+  if (!(b.density > 0.0))
+    throw core::FatalIOError(whereOf(d, "density"),
+                             "body '" + name + "': density must be positive, got " + number(b.density),
+                             scoped(d, "density"));
+  const geometry::MassProperties mp = def.shape->massProperties();
+  def.shapeCentre = mp.centre;
+  b.volume = mp.volume;
+  b.mass = b.density * mp.volume;
+  b.inertiaBody = b.density * mp.inertia;
+
+  b.state.position = vector3(d.get<std::array<double, 3>>("position"));
+  b.state.orientation = readOrientation(d, name);
+  readMotion(d, name, b);
+
+  // A_p along gravity (or the given direction), the body in its initial orientation: the
+  // direction in the body frame is q^-1 d.
+  Eigen::Vector3d direction = gravity;
+  core::SourceLocation directionAt = whereOf(top, "gravity");
+  if (d.found("projectedAreaDirection")) {
+    direction = vector3(d.get<std::array<double, 3>>("projectedAreaDirection"));
+    directionAt = whereOf(d, "projectedAreaDirection");
+    if (!(direction.norm() > 0.0))
+      throw core::FatalIOError(directionAt, "body '" + name + "': projectedAreaDirection must not be zero",
+                               scoped(d, "projectedAreaDirection"));
+  } else if (!(gravity.norm() > 0.0)) {
+    throw core::FatalIOError(d.where(),
+                             "body '" + name + "': gravity is zero, so give projectedAreaDirection (the direction of "
+                             "the projected area A_p of (36))",
+                             d.scope());
+  }
+  def.projectedArea = def.shape->projectedArea(b.state.orientation.conjugate() * direction);
+
+  if (d.found("characteristicLength")) {
+    def.characteristicLength = d.get<double>("characteristicLength");
+    if (!(def.characteristicLength > 0.0))
+      throw core::FatalIOError(whereOf(d, "characteristicLength"),
+                               "body '" + name + "': characteristicLength must be positive, got " +
+                                   number(def.characteristicLength),
+                               scoped(d, "characteristicLength"));
+  } else if (const auto* sphere = dynamic_cast<const geometry::Sphere*>(def.shape.get())) {
+    def.characteristicLength = 2.0 * sphere->radius();
+  } else {
+    def.characteristicLength = std::sqrt(4.0 * def.projectedArea / std::numbers::pi);
+  }
+  return def;
+}
+
+}  // namespace
+
+std::filesystem::path solidsDictPath(const core::CaseDirectory& caseDir)
+{
+  return caseDir.constantPath("solidsDict");
+}
+
+SolidsDict readSolidsDict(const core::CaseDirectory& caseDir)
+{
+  const std::filesystem::path file = solidsDictPath(caseDir);
+  if (!std::filesystem::is_regular_file(file))
+    throw core::Error("cannot read " + file.string() + ": no such file (the case's bodies are described there)");
+  return readSolidsDict(core::Dictionary::read(file), caseDir.root());
+}
+
+SolidsDict readSolidsDict(const core::Dictionary& dict, const std::filesystem::path& caseRoot)
+{
+  dict.checkKeys({"gravity", "bodies"});
+  SolidsDict s;
+  s.file = dict.fileName();
+  s.gravity = vector3(dict.get<std::array<double, 3>>("gravity"));
+  const core::Dictionary& bodies = dict.subDict("bodies");
+  for (const std::string& name : bodies.keys()) {
+    if (!bodies.isDict(name))
+      throw core::FatalIOError(bodies.findEntry(name)->where,
+                               "body '" + name + "' must be a dictionary { shape {...}; density ...; position (...); }",
+                               scoped(bodies, name));
+    s.bodies.push_back(readBody(bodies.subDict(name), name, s.gravity, dict, caseRoot));
+  }
+  if (s.bodies.empty())
+    throw core::FatalIOError(bodies.where(), "no body: give at least one, e.g. sphere { shape { type sphere; radius "
+                                             "1e-3; } density 1250; position (0 0 0); }",
+                             "bodies");
+  s.settings = dict.settingsUsed();
+  return s;
+}
+
+}  // namespace gcsph::solids

@@ -1,0 +1,226 @@
+// gcsphMeshSolids: the rigid bodies of a case at time 0 (NUMERICS.md "Solids (2.6)").
+//
+// Reads constant/solidsDict (the bodies: solids/SolidsDict.hpp), system/particleDict
+// (delta0, the domain box), constant/boundaryConditions and constant/transportProperties
+// (rho0). Checks that every body lies inside the domain at least the fluid gap delta0/2
+// from each face and that no two bodies overlap (solids/BodyPlacementChecks.hpp), samples
+// each body's surface at delta0 (geometry::Shape::sampleSurface) and places the samples
+// (x = position + q X, n = q N with X, N the body-frame position and normal), and writes
+//   0/lagrangian/boundary  the solidSurface particles, body by body (bodyId = the body's
+//                          index in solidsDict): n, dS, bodyPosition X, bodyNormal N, the
+//                          rigid-body velocity (33) u_s + omega_s x (x - x_cg), p = 0,
+//                          rho = rho0 and the mass rho0 delta0^3 of every particle
+//                          (NUMERICS.md, Notation; as gcsphFillFluid gives its walls);
+//   0/solids               the bodies' state (solids/SolidsState.hpp), loads zero;
+//   VTK/solids_<body>_0.vtp  each body's surface as polygons (skipped without VTK).
+// Then gcsphFillFluid fills the fluid around them (and keeps these particles). 0/ is
+// written under a temporary name and renamed when complete; an existing 0/ is replaced
+// only with -overwrite (and then holds no fluid until gcsphFillFluid runs again).
+#include "core/Banner.hpp"
+#include "core/CaseDirectory.hpp"
+#include "core/CommandLine.hpp"
+#include "core/Dictionary.hpp"
+#include "core/Log.hpp"
+#include "core/TimeFolderWriter.hpp"
+#include "geometry/BoxDomainReader.hpp"
+#include "particles/CloudIO.hpp"
+#include "particles/ParticleStore.hpp"
+#include "solids/BodyPlacementChecks.hpp"
+#include "solids/BodySurfaceMesh.hpp"
+#include "solids/FluidCarving.hpp"
+#include "solids/PlacedBody.hpp"
+#include "solids/SolidsDict.hpp"
+#include "solids/SolidsState.hpp"
+#if defined(GCSPH_HAVE_VTK)
+#include "io/SurfaceVtp.hpp"
+#endif
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+using namespace gcsph;
+
+namespace {
+
+using Store = particles::ParticleStore<double>;
+
+std::string num(double v, int precision = 6)
+{
+  std::ostringstream os;
+  os.precision(precision);
+  os << v;
+  return os.str();
+}
+
+std::string vec(const Eigen::Vector3d& x)
+{
+  return "(" + num(x.x()) + " " + num(x.y()) + " " + num(x.z()) + ")";
+}
+
+Vec3d toVec3(const Eigen::Vector3d& x)
+{
+  return Vec3d{x.x(), x.y(), x.z()};
+}
+
+Eigen::Vector3d toEigen(const Vec3d& x)
+{
+  return {x.x, x.y, x.z};
+}
+
+// The surface particles of every body, body by body (each body one contiguous range).
+struct SurfaceParticles {
+  Store store{parallel::Backend::cpu, 0};
+  std::vector<Index> count;        // per body
+  std::vector<double> sampledArea;  // per body, sum of dS
+};
+
+SurfaceParticles sampleBodies(const solids::SolidsDict& solids, double delta0, double rho0, double mass)
+{
+  std::vector<geometry::SurfaceSamples> samples;
+  Index total = 0;
+  for (const auto& b : solids.bodies) {
+    samples.push_back(b.shape->sampleSurface(delta0));
+    total += static_cast<Index>(samples.back().size());
+  }
+  SurfaceParticles out;
+  out.store.resize(total);
+  out.store.setBodyFrame(true);
+  auto v = out.store.view();
+  Index k = 0;
+  for (std::size_t b = 0; b < solids.bodies.size(); ++b) {
+    const solids::RigidBody& body = solids.bodies[b].body;
+    const solids::PlacedBody placed(solids.bodies[b]);
+    const geometry::SurfaceSamples& s = samples[b];
+    const Eigen::Quaterniond& q = body.state.orientation;
+    for (std::size_t i = 0; i < s.size(); ++i, ++k) {
+      const Eigen::Vector3d X = placed.bodyFromShape(toEigen(s.position[i]));
+      const Eigen::Vector3d N = toEigen(s.normal[i]);
+      const Eigen::Vector3d x = body.state.position + q * X;
+      const Eigen::Vector3d n = q * N;
+      // (33): u_i = u_s + omega_s x (r_i - r_cg)
+      const Eigen::Vector3d u = body.state.velocity + body.state.angularVelocity.cross(x - body.state.position);
+      v.position[k] = toVec3(x);
+      v.velocity[k] = toVec3(u);
+      v.rho[k] = rho0;
+      v.p[k] = 0.0;
+      v.mass[k] = mass;
+      v.kind[k] = particles::ParticleKind::solidSurface;
+      v.normal[k] = toVec3(n);
+      v.area[k] = s.area[i];
+      v.bodyId[k] = static_cast<std::int32_t>(b);
+      v.bodyPosition[k] = toVec3(X);
+      v.bodyNormal[k] = toVec3(N);
+    }
+    out.count.push_back(static_cast<Index>(s.size()));
+    out.sampledArea.push_back(s.totalArea());
+  }
+  return out;
+}
+
+#if defined(GCSPH_HAVE_VTK)
+void writeSurfaces(const std::filesystem::path& vtkDir, const solids::SolidsDict& solids, double delta0,
+                   core::Log& log)
+{
+  for (const auto& b : solids.bodies) {
+    const solids::SurfacePolygonMesh m = solids::bodySurfaceMesh(solids::PlacedBody(b), delta0);
+    io::SurfacePolygons s;
+    for (const auto& x : m.points) s.points.push_back({x.x(), x.y(), x.z()});
+    for (const auto& p : m.polygons) s.polygons.emplace_back(p.begin(), p.end());
+    s.cellScalars["bodyId"] = std::vector<double>(m.polygons.size(), double(&b - solids.bodies.data()));
+    const std::filesystem::path file = vtkDir / ("solids_" + b.body.name + "_0.vtp");
+    io::writeSurfaceVtp(file, s);
+    log.info("  surface of '" + b.body.name + "' written to " + file.string());
+  }
+}
+#endif
+
+int run(int argc, char* argv[])
+{
+  core::CommandLine cl("gcsphMeshSolids",
+                       "Samples the surface of each body of constant/solidsDict with particles at delta0 and writes "
+                       "them to 0/lagrangian/boundary, the bodies' state to 0/solids and their surfaces to VTK/.");
+  core::po::options_description own("gcsphMeshSolids options");
+  own.add_options()("overwrite", "replace an existing 0/ folder");
+  cl.addOptions(own);
+  if (auto rc = cl.parseOrExit(argc, argv)) return *rc;
+
+  const core::CaseDirectory caseDir(cl.casePath());
+  if (cl.showBanner()) std::cout << core::Banner::collect("gcsphMeshSolids", caseDir.root(), "cpu").str();
+  core::Log log(std::cout);
+
+  const auto particleDict = core::Dictionary::read(caseDir.systemPath("particleDict"));
+  const auto boundaryConditions = core::Dictionary::read(caseDir.constantPath("boundaryConditions"));
+  const auto transport = core::Dictionary::read(caseDir.constantPath("transportProperties"));
+  particleDict.checkKeys({"domain", "delta0", "fluidRegions", "writeFormat"});
+  const geometry::BoxDomain domain = geometry::readBoxDomain(particleDict, boundaryConditions);
+  const double delta0 = particleDict.get<double>("delta0");
+  if (!(delta0 > 0.0))
+    throw core::FatalIOError(particleDict.findEntry("delta0")->where, "delta0 must be positive, got " + num(delta0),
+                             "delta0");
+  const double rho0 = transport.get<double>("rho0");
+  if (!(rho0 > 0.0))
+    throw core::FatalIOError(transport.where(), "rho0 must be positive, got " + num(rho0), "rho0");
+  const core::WriteFormat format =
+      core::parseWriteFormat(particleDict.getEnumOrDefault("writeFormat", {"ascii", "binary"}, "binary"));
+
+  const solids::SolidsDict solids = solids::readSolidsDict(caseDir);
+  const double gap = solids::fluidGap(delta0);
+  solids::checkInsideDomain(solids.bodies, domain, gap);
+  solids::checkNoOverlap(solids.bodies, delta0);
+
+  const std::filesystem::path zero = caseDir.timePath("0");
+  if (std::filesystem::exists(zero) && !cl.given("overwrite"))
+    throw core::Error(zero.string() + " exists: gcsphMeshSolids does not replace it unless given -overwrite");
+
+  const double mass = rho0 * delta0 * delta0 * delta0;
+  const SurfaceParticles surface = sampleBodies(solids, delta0, rho0, mass);
+  std::vector<solids::BodyRecord> records;
+  for (const auto& b : solids.bodies) records.push_back(b.record());
+
+  core::TimeFolderWriter writer(caseDir, "0");
+  particles::writeCloud(writer.path(), "boundary", surface.store, particles::CloudLayout::boundary, format, "0");
+  solids::writeSolidsState(solids::solidsStatePath(writer.path()), records, "0");
+  writer.commit();
+
+  log.settings("Settings of system/particleDict", particleDict.settingsUsed());
+  log.settings("Settings of constant/boundaryConditions", boundaryConditions.settingsUsed());
+  log.settings("Settings of constant/transportProperties", transport.settingsUsed());
+  log.settings("Settings of constant/solidsDict", solids.settings);
+  log.info("delta0 " + num(delta0) + ", fluid gap delta0/2 = " + num(gap) + ", gravity " + vec(solids.gravity));
+  for (std::size_t b = 0; b < solids.bodies.size(); ++b) {
+    const solids::BodyDefinition& d = solids.bodies[b];
+    const solids::RigidBody& r = d.body;
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> principal(r.inertiaBody);
+    const double exactArea = d.shape->surfaceArea();
+    const double sampled = surface.sampledArea[b];
+    log.info("Body " + std::to_string(b) + " '" + r.name + "': shape " + d.shapeType + ", " + d.shape->describe() +
+             ", motion " + solids::motionName(r.motion));
+    log.info("  volume " + num(r.volume) + " m^3, density " + num(r.density) + " kg/m^3, mass " + num(r.mass) + " kg");
+    log.info("  centre of mass " + vec(r.state.position) + " (world), " + vec(d.shapeCentre) + " (shape coordinates)");
+    log.info("  principal moments of inertia " + vec(principal.eigenvalues()) + " kg m^2");
+    log.info("  surface particles " + std::to_string(surface.count[b]) + ", sampled area " + num(sampled) +
+             " m^2, exact " + num(exactArea) + " m^2 (" + num(100.0 * (sampled - exactArea) / exactArea, 3) + " %)");
+    log.info("  projected area " + num(d.projectedArea) + " m^2, characteristic length " + num(d.characteristicLength) +
+             " m");
+  }
+  log.info("Particles written to " + zero.string() + "/lagrangian/boundary (" + std::string(core::writeFormatName(format)) +
+           "): solidSurface " + std::to_string(surface.store.size()));
+  log.info("Bodies written to " + solids::solidsStatePath(zero).string());
+#if defined(GCSPH_HAVE_VTK)
+  writeSurfaces(caseDir.root() / "VTK", solids, delta0, log);
+#else
+  log.info("  (this build has no VTK: no surface files written)");
+#endif
+  log.info("Next: gcsphFillFluid fills the fluid around the bodies");
+  log.info("End");
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char* argv[])
+{
+  return core::runMain(argc, argv, run);
+}
