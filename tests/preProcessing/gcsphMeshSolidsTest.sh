@@ -114,6 +114,17 @@ newCase
 sed -i 's/radius      4e-3;/radius      4e-3; radus 1;/' "$work/c/constant/solidsDict"
 expectError "misspelt key" "$mesh" "did you mean 'radius'?"
 
+# Every shape and motion of the annotated etc/solidsDict, in a 12 x 50 x 12 mm box at
+# delta0 = 0.5 mm: meshed with the areas within 1 %, and carved.
+newCase; cp "$src/etc/solidsDict" "$work/c/constant/solidsDict"
+sed -i 's/max     (0.02 0.03 0.02);/max     (0.012 0.05 0.012);/; s/^delta0 .*/delta0      5e-4;/' "$work/c/system/particleDict"
+"$mesh" -case "$work/c" -noBanner > "$work/log.mesh" 2>&1 && "$fill" -case "$work/c" -noBanner > "$work/log.fill" 2>&1
+check "every shape of etc/solidsDict meshes and fills" $?
+[ "$(grep -c "^Body [0-9]* '" "$work/log.mesh")" = "6" ] &&
+    sed -n "s/.*exact [^(]*(\(.*\) %)$/\1/p" "$work/log.mesh" | awk '{ if ($1 > 1 || $1 < -1) bad++; n++ } END { exit bad > 0 || n != 6 }'
+check "six bodies, sampled areas within 1 % of the exact" $?
+[ "$(grep -c "^  body '.*' removed [1-9]" "$work/log.fill")" = "6" ]; check "each body carved fluid" $?
+
 # Without constant/solidsDict the fill is what it was before solids existed: the files
 # and the log of tests/preProcessing/sphereInBox.fluidOnly.* (gcsphFillFluid of main at
 # 2caf4e4, before this change).
