@@ -30,8 +30,8 @@ SurfacePolygonMesh sphereMesh(const geometry::Sphere& s, double spacing)
   const int sectors = 2 * bands;
   SurfacePolygonMesh m;
   const auto at = [&](double theta, double phi) {
-    return Eigen::Vector3d(s.centre() + s.radius() * Eigen::Vector3d(std::sin(theta) * std::cos(phi),
-                                                                      std::sin(theta) * std::sin(phi), std::cos(theta)));
+    const Eigen::Vector3d e(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+    return Eigen::Vector3d(s.centre() + s.radius() * e);
   };
   m.points.push_back(at(0.0, 0.0));  // north pole, index 0
   for (int k = 1; k < bands; ++k)

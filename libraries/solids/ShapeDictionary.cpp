@@ -102,7 +102,8 @@ ShapeDefinition readShape(const core::Dictionary& d, const std::string& body, co
     const double top = d.get<double>("topWidth");
     for (const auto& [key, v] : {std::pair<std::string, double>{"bottomWidth", bottom}, {"topWidth", top}})
       if (v < 0.0)
-        throw core::FatalIOError(whereOf(d, key), "body '" + body + "': " + key + " must not be negative, got " + number(v),
+        throw core::FatalIOError(whereOf(d, key),
+                                 "body '" + body + "': " + key + " must not be negative, got " + number(v),
                                  scoped(d, key));
     if (!(bottom > 0.0 || top > 0.0))
       throw core::FatalIOError(whereOf(d, "bottomWidth"), "body '" + body + "': bottomWidth and topWidth are both zero",
@@ -128,7 +129,8 @@ ShapeDefinition readShape(const core::Dictionary& d, const std::string& body, co
       throw core::FatalIOError(whereOf(d, "segments"),
                                "body '" + body + "': a ring needs at least 3 segments, got " + std::to_string(segments),
                                scoped(d, "segments"));
-    s.shape = build([&] { return std::make_shared<geometry::CompoundShape>(geometry::ring(inner, outer, height, segments)); });
+    s.shape = build(
+        [&] { return std::make_shared<geometry::CompoundShape>(geometry::ring(inner, outer, height, segments)); });
   } else if (s.type == "cross") {
     d.checkKeys({"type", "base", "width", "height"});
     const double base = positive(d, "base", body);

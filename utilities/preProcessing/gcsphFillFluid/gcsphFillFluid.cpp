@@ -103,8 +103,8 @@ Solids readSolids(const core::CaseDirectory& caseDir)
     const solids::RigidBody& d = s.dict.bodies[b].body;
     const solids::RigidBody& r = state[b].body;
     if (r.name != d.name) throw stale("body " + std::to_string(b) + " is '" + r.name + "', not '" + d.name + "'");
-    if (r.state.position != d.state.position || !r.state.orientation.coeffs().isApprox(d.state.orientation.coeffs(), 1e-14) ||
-        r.volume != d.volume || r.density != d.density)
+    const bool turned = !r.state.orientation.coeffs().isApprox(d.state.orientation.coeffs(), 1e-14);
+    if (r.state.position != d.state.position || turned || r.volume != d.volume || r.density != d.density)
       throw stale("body '" + d.name + "' has another shape, density or pose");
   }
 
@@ -121,7 +121,8 @@ Solids readSolids(const core::CaseDirectory& caseDir)
     keep.push_back(i);
   }
   if (keep.empty())
-    throw core::Error(particles::cloudPath(zero, "boundary").string() + " holds no solidSurface particle: " + meshFirst);
+    throw core::Error(particles::cloudPath(zero, "boundary").string() + " holds no solidSurface particle: " +
+                      meshFirst);
   s.surface = particles::selectParticles(boundary, keep);
   return s;
 }
@@ -235,7 +236,8 @@ int run(int argc, char* argv[])
              (std::ostringstream() << solids::fluidGap(delta0)).str() + " to a body removed: " +
              std::to_string(carving->removed()));
     for (std::size_t b = 0; b < bodies->dict.bodies.size(); ++b)
-      log.info("  body '" + bodies->dict.bodies[b].body.name + "' removed " + std::to_string(carving->removedByBody[b]));
+      log.info("  body '" + bodies->dict.bodies[b].body.name + "' removed " +
+               std::to_string(carving->removedByBody[b]));
   } else {
     log.info("  total     " + std::to_string(lattice.position.size() + layer.position.size()));
   }

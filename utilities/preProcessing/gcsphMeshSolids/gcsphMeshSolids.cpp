@@ -123,12 +123,13 @@ SurfaceParticles sampleBodies(const solids::SolidsDict& solids, double delta0, d
 void writeSurfaces(const std::filesystem::path& vtkDir, const solids::SolidsDict& solids, double delta0,
                    core::Log& log)
 {
-  for (const auto& b : solids.bodies) {
+  for (std::size_t id = 0; id < solids.bodies.size(); ++id) {
+    const solids::BodyDefinition& b = solids.bodies[id];
     const solids::SurfacePolygonMesh m = solids::bodySurfaceMesh(solids::PlacedBody(b), delta0);
     io::SurfacePolygons s;
     for (const auto& x : m.points) s.points.push_back({x.x(), x.y(), x.z()});
     for (const auto& p : m.polygons) s.polygons.emplace_back(p.begin(), p.end());
-    s.cellScalars["bodyId"] = std::vector<double>(m.polygons.size(), double(&b - solids.bodies.data()));
+    s.cellScalars["bodyId"] = std::vector<double>(m.polygons.size(), double(id));
     const std::filesystem::path file = vtkDir / ("solids_" + b.body.name + "_0.vtp");
     io::writeSurfaceVtp(file, s);
     log.info("  surface of '" + b.body.name + "' written to " + file.string());
@@ -205,8 +206,8 @@ int run(int argc, char* argv[])
     log.info("  projected area " + num(d.projectedArea) + " m^2, characteristic length " + num(d.characteristicLength) +
              " m");
   }
-  log.info("Particles written to " + zero.string() + "/lagrangian/boundary (" + std::string(core::writeFormatName(format)) +
-           "): solidSurface " + std::to_string(surface.store.size()));
+  log.info("Particles written to " + zero.string() + "/lagrangian/boundary (" +
+           std::string(core::writeFormatName(format)) + "): solidSurface " + std::to_string(surface.store.size()));
   log.info("Bodies written to " + solids::solidsStatePath(zero).string());
 #if defined(GCSPH_HAVE_VTK)
   writeSurfaces(caseDir.root() / "VTK", solids, delta0, log);
