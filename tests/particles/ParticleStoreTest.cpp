@@ -1,5 +1,7 @@
 #include "particles/ParticleStore.hpp"
 
+#include "particles/ParticleSelection.hpp"
+
 #include "common/Backends.hpp"
 #include "ParticleFill.hpp"
 
@@ -38,6 +40,9 @@ void expectAllFieldsSized(const ParticleStore<Real>& s, Index n)
   EXPECT_EQ(s.normal().size(), n);
   EXPECT_EQ(s.area().size(), n);
   EXPECT_EQ(s.bodyId().size(), n);
+  EXPECT_EQ(s.bodyPosition().size(), s.hasBodyFrame() ? n : 0);
+  EXPECT_EQ(s.bodyNormal().size(), s.hasBodyFrame() ? n : 0);
+  EXPECT_EQ(s.view().bodyPosition.size(), s.hasBodyFrame() ? n : 0);
   EXPECT_EQ(s.view().n, n);
 }
 
@@ -154,6 +159,64 @@ TEST(ParticleStore, ViewSpansPointIntoTheArrays)
   EXPECT_EQ(v.kind.size(), 7);
   v.rho[6] = 998.0f;
   EXPECT_EQ(s.rho().toHost()[6], 998.0f);
+}
+
+// A fluid-only store carries no body-frame fields: length 0 through resize, copies and
+// reorder; switched on they are zero, follow resize, and switched off they are released.
+TEST_P(ParticleStoreTest, BodyFrameFieldsExistOnlyWhenSwitchedOn)
+{
+  ParticleStore<double> s(space(), 6);
+  EXPECT_FALSE(s.hasBodyFrame());
+  expectAllFieldsSized(s, 6);
+  s.resize(9);
+  expectAllFieldsSized(s, 9);
+  std::vector<Index> perm{8, 7, 6, 5, 4, 3, 2, 1, 0};
+  s.reorder(exec(), DeviceArray<Index>(space(), perm));
+  parallel::synchronize(exec());
+  expectAllFieldsSized(s, 9);
+  const ParticleStore<double> copy(s, space());
+  EXPECT_FALSE(copy.hasBodyFrame());
+  expectAllFieldsSized(copy, 9);
+
+  s.setBodyFrame(true);
+  expectAllFieldsSized(s, 9);
+  for (const auto& x : s.bodyPosition().toHost()) EXPECT_EQ(x, (Vec3<double>{}));
+  for (const auto& x : s.bodyNormal().toHost()) EXPECT_EQ(x, (Vec3<double>{}));
+  s.resize(12);
+  expectAllFieldsSized(s, 12);
+  ParticleStore<double> other(Backend::cpu, 2);
+  other.assign(s);  // the flag travels with the data
+  EXPECT_TRUE(other.hasBodyFrame());
+  expectAllFieldsSized(other, 12);
+  s.setBodyFrame(false);
+  expectAllFieldsSized(s, 12);
+  other.assign(s);
+  EXPECT_FALSE(other.hasBodyFrame());
+  expectAllFieldsSized(other, 12);
+}
+
+TEST(ParticleSelection, SelectAndConcatenateKeepEveryField)
+{
+  const auto filled = test::filledHostStore<double>(10);  // with a body frame
+  const auto picked = selectParticles(filled, {7, 2, 2});
+  ASSERT_EQ(picked.size(), 3);
+  EXPECT_TRUE(picked.hasBodyFrame());
+  test::expectParticle(picked, 0, 7);
+  test::expectParticle(picked, 1, 2);
+  test::expectParticle(picked, 2, 2);
+  EXPECT_THROW(selectParticles(filled, {10}), std::invalid_argument);
+
+  ParticleStore<double> plain(filled, Backend::cpu);
+  plain.setBodyFrame(false);
+  const auto joined = concatenate<double>({&plain, &picked});
+  ASSERT_EQ(joined.size(), 13);
+  ASSERT_TRUE(joined.hasBodyFrame());
+  for (Index i = 0; i < 10; ++i) {
+    EXPECT_EQ(joined.cview().position[i], filled.cview().position[i]);
+    EXPECT_EQ(joined.cview().bodyPosition[i], (Vec3<double>{}));  // the part without a body frame
+  }
+  test::expectParticle(joined, 10, 7);
+  EXPECT_FALSE(concatenate<double>({&plain, &plain}).hasBodyFrame());
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, ParticleStoreTest, ::testing::ValuesIn(test::allBackends()),
