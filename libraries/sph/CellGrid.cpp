@@ -38,15 +38,18 @@ CellGrid<Real> CellGrid<Real>::make(const PeriodicBox<Real>& box, Real supportRa
       throw core::Error(os.str());
     }
     if (box.periodic[k]) {
-      if (l < supportRadius) {
+      // Two images of one neighbour are L apart: both lie within R of a particle when L < 2R,
+      // and the minimum image would keep only one of them.
+      if (l < 2 * supportRadius) {
         std::ostringstream os;
         os << "neighbour search: the periodic length along " << axisName[k] << " (" << l
-           << ") is smaller than the support radius (" << supportRadius
-           << "): a particle would interact with several images of the same neighbour. Make the "
-           << "periodic domain at least one support radius long or make that axis non-periodic";
+           << ") is shorter than twice the support radius (2 x " << supportRadius
+           << "): a particle would interact with two images of the same neighbour, and the minimum image "
+           << "keeps only one. Make the periodic domain at least two support radii long or make that axis "
+           << "non-periodic";
         throw core::Error(os.str());
       }
-      // Cells tile the period exactly; floor() >= 1 because l >= R. If target > l (only
+      // Cells tile the period exactly; floor() >= 1 because l >= 2R. If target > l (only
       // with a skin) the one cell is l wide, which is >= R, but the skin is then smaller.
       const double n = std::max(1.0, std::floor(static_cast<double>(l) / static_cast<double>(target)));
       cells *= n;

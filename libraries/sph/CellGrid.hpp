@@ -6,7 +6,7 @@
 // Per axis:
 // - periodic: the cells tile the length exactly, n = floor(L / target) cells of size
 //   L / n >= target (target = R (1 + skin fraction)); cell 0 starts at the box's lower
-//   corner. L < R is refused: a particle would then see several images of one neighbour,
+//   corner. L < 2R is refused: a particle would then see two images of one neighbour,
 //   which a minimum-image search cannot represent.
 // - non-periodic: cells of size target starting one cell below the box and ending at
 //   least one cell above it (n = ceil(L / target) + 2), so boundary particles slightly

@@ -56,14 +56,14 @@ TEST(CellGrid, OpenAxesHaveAOneCellMargin)
 
 TEST(CellGrid, NeighbourCellsAreUniqueAndAscending)
 {
-  const auto b = test::makeBox({0, 0, 0}, {1, 0.25, 0.15}, true, true, true);
-  const auto g = CellGrid<float>::make(test::castBox<float>(b), 0.1f);
+  // A skin of 0.5: cells at least 0.15 wide, so y (0.35) has 2 and z (0.25, >= 2R) has 1.
+  const auto b = test::makeBox({0, 0, 0}, {1, 0.35, 0.25}, true, true, true);
+  const auto g = CellGrid<float>::make(test::castBox<float>(b), 0.1f, 0.5f);
   ASSERT_EQ(g.dims[1], 2);
   ASSERT_EQ(g.dims[2], 1);
-  // 1 / 0.1f is a hair below 10 in float arithmetic: 9 cells, each >= R.
   const int n = g.dims[0];
   ASSERT_GE(n, 3);
-  EXPECT_GE(g.cellSize[0], 0.1f);
+  EXPECT_GE(g.cellSize[0], 0.15f);
   int out[3];
   ASSERT_EQ(g.neighbourCells(0, 0, out), 3);
   EXPECT_EQ(out[0], 0);
@@ -89,6 +89,9 @@ TEST(CellGrid, RejectsBadInput)
 {
   const auto b = test::makeBox({0, 0, 0}, {1, 0.05, 1}, false, true, false);
   EXPECT_THROW(CellGrid<double>::make(b, 0.1), core::Error) << "periodic length below R";
+  const auto twoImages = test::makeBox({0, 0, 0}, {1, 0.15, 1}, false, true, false);
+  EXPECT_THROW(CellGrid<double>::make(twoImages, 0.1), core::Error) << "R <= L < 2R: two images within R";
+  EXPECT_NO_THROW(CellGrid<double>::make(test::makeBox({0, 0, 0}, {1, 0.2, 1}, false, true, false), 0.1));
   const auto open = test::makeBox({0, 0, 0}, {1, 1, 1}, false, false, false);
   EXPECT_THROW(CellGrid<double>::make(open, 0.0), core::Error);
   EXPECT_THROW(CellGrid<double>::make(open, -1.0), core::Error);

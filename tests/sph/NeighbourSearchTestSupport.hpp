@@ -101,14 +101,15 @@ inline std::vector<Scenario> scenarios()
     s.push_back(c);
   }
   {
-    // 1, 2 and 3 cells across the periodic axes: no neighbour may be seen twice.
-    Scenario c{"small periodic grids 1/2/3 cells", makeBox({0, 0, 0}, {0.15, 0.25, 0.32}, true, true, true), 0.1, {}};
+    // 2 and 3 cells across the periodic axes (the fewest a period of at least 2R allows
+    // without a skin): no neighbour may be seen twice.
+    Scenario c{"small periodic grids 2/2/3 cells", makeBox({0, 0, 0}, {0.2, 0.25, 0.32}, true, true, true), 0.1, {}};
     c.positions = randomIn(c.box, 300, 4);
     s.push_back(c);
   }
   {
-    // Periodic lengths exactly R and 2R, one open axis.
-    Scenario c{"periodic lengths R and 2R", makeBox({0, 0, 0}, {0.25, 0.5, 1}, true, true, false), 0.25, {}};
+    // Periodic lengths exactly 2R (the shortest accepted) and 3R, one open axis.
+    Scenario c{"periodic lengths 2R and 3R", makeBox({0, 0, 0}, {0.5, 0.75, 1}, true, true, false), 0.25, {}};
     c.positions = randomIn(c.box, 300, 5);
     s.push_back(c);
   }
