@@ -19,6 +19,9 @@ setKey() { # file key value
 newCase() { # dir
     rm -rf "$1"; cp -r "$src/tutorials/cavity" "$1"
     sed -i 's/^delta0 .*/delta0      0.05;/' "$1/system/particleDict"
+    # The paper's symmetry planes on z (the tutorial's periodic z needs a period of 2R = 0.3 at
+    # delta0 = 0.05): these checks use the symmetry layers.
+    sed -i 's/type periodic;/type symmetry;/' "$1"/constant/boundaryConditions
     # Gamma 10, 20 steps: far from the coarse cavity's instability (tutorials/cavity/README.md).
     sed -i 's/Gamma .*/Gamma 10;/' "$1/system/sphSchemes"
     local cd="$1/system/controlDict"

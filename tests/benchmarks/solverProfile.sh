@@ -20,6 +20,9 @@ for d in "$@"; do
     case_dir=$work/cavity-$d
     cp -r "$root/tutorials/cavity" "$case_dir"
     "$bin/gcsphDictionary" "$case_dir/system/particleDict" -entry delta0 -set "$d" > /dev/null
+    # Symmetry planes on z (the paper's, and those of the figures in RESULTS.md): the tutorial's
+    # periodic z over 0.1 needs delta0 <= 0.1 / 6.
+    sed -i 's/type periodic;/type symmetry;/' "$case_dir/constant/boundaryConditions"
     # (24) with the tutorial's courantFactor 0.1, cs = 10 and expectedMaxSpeed 1: dt = 0.1 d / 11.
     end=$(awk -v d="$d" -v n="$steps" 'BEGIN { printf "%.12g", n * 0.1 * d / 11 }')
     "$bin/gcsphDictionary" "$case_dir/system/controlDict" -entry endTime -set "$end" > /dev/null

@@ -45,6 +45,7 @@ for p in float double; do
         run=$(dirname "$case")/solve-$p-$b
         rm -rf "$run" && cp -r tutorials/cavity "$run"
         sed -i 's/^delta0 .*/delta0      0.05;/' "$run/system/particleDict"
+        sed -i 's/type periodic;/type symmetry;/' "$run/constant/boundaryConditions"  # z period 0.1 < 2R
         sed -i "s/^endTime .*/endTime 0.02;/; s/^writeInterval .*/writeInterval 0.02;/; s/^writeFormat .*/writeFormat ascii;/; s/^precision .*/precision $p;/" "$run/system/controlDict"
         "$bin/gcsphFillFluid" -case "$run" -noBanner > /dev/null 2>&1
         "$bin/gcsphSolve" -case "$run" -backend $b -noBanner > "$out/solve-$p-$b.log" 2>&1 || { status=1; tail -5 "$out/solve-$p-$b.log"; }

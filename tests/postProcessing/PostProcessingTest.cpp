@@ -70,6 +70,12 @@ protected:
     ASSERT_NE(at, std::string::npos);
     text.replace(at, 17, "delta0      0.05;");
     std::ofstream(pd) << text;
+    // The paper's symmetry planes on z (the tutorial has periodic z, which at delta0 = 0.05
+    // would need a period of 0.3): this test's counts are those of the symmetry layers.
+    const fs::path bc = caseDir / "constant/boundaryConditions";
+    std::ofstream(bc) << "FoamFile { version 2.0; format ascii; class dictionary; object boundaryConditions; }\n"
+                         "xMin { type noSlip; } xMax { type noSlip; } yMin { type noSlip; }\n"
+                         "yMax { type movingWall; U (1 0 0); } zMin { type symmetry; } zMax { type symmetry; }\n";
     const Result r = runTool("gcsphFillFluid -case " + caseDir.string());
     ASSERT_EQ(r.rc, 0) << r.output;
     fs::copy(caseDir / "0", caseDir / "0.5", fs::copy_options::recursive);

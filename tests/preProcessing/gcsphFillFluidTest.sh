@@ -14,6 +14,9 @@ check() { # description, condition result
 newCase() {
     rm -rf "$work/c"; cp -r "$src/tutorials/cavity" "$work/c"
     sed -i 's/^delta0 .*/delta0      0.05;\nwriteFormat ascii;/' "$work/c/system/particleDict"
+    # The paper's symmetry planes on z (the tutorial's periodic z needs a period of 2R = 0.3 at
+    # delta0 = 0.05): these checks use the symmetry layers.
+    sed -i 's/type periodic;/type symmetry;/' "$work/c"/constant/boundaryConditions
 }
 count() { sed -n '/^\/\/ \* \*/{n;n;p;q}' "$1"; }   # the list length after the header
 
