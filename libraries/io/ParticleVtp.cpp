@@ -1,7 +1,7 @@
 #include "io/ParticleVtp.hpp"
 
 #include "core/Error.hpp"
-#include "io/AtomicFile.hpp"
+#include "io/PolyDataFile.hpp"
 
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
@@ -12,9 +12,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
-#include <vtkXMLPolyDataWriter.h>
 
-#include <system_error>
 
 namespace gcsph::io {
 
@@ -70,22 +68,7 @@ void writeParticlesVtp(const std::filesystem::path& file, const PointCloudData& 
   for (const auto& c : data.cloudNames) names->InsertNextValue(c);
   poly->GetFieldData()->AddArray(names);
 
-  std::error_code ec;
-  std::filesystem::create_directories(file.parent_path(), ec);
-  if (ec) throw core::Error("cannot create the folder " + file.parent_path().string() + ": " + ec.message());
-  const std::filesystem::path tmp = temporaryPathFor(file);
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetFileName(tmp.c_str());
-  writer->SetInputData(poly);
-  writer->SetDataModeToAppended();
-  writer->EncodeAppendedDataOff();  // raw binary, not base64
-  writer->SetCompressorTypeToNone();
-  writer->SetByteOrderToLittleEndian();
-  if (writer->Write() != 1) {
-    std::filesystem::remove(tmp, ec);
-    throw core::Error("VTK could not write " + file.string() + " (disk full or folder not writable?)");
-  }
-  commitTemporary(tmp, file);
+  writePolyDataFile(file, poly);
 }
 
 }  // namespace gcsph::io

@@ -1,7 +1,7 @@
 #include "io/SurfaceVtp.hpp"
 
 #include "core/Error.hpp"
-#include "io/AtomicFile.hpp"
+#include "io/PolyDataFile.hpp"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -9,9 +9,7 @@
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
-#include <vtkXMLPolyDataWriter.h>
 
-#include <system_error>
 
 namespace gcsph::io {
 
@@ -54,22 +52,7 @@ void writeSurfaceVtp(const std::filesystem::path& file, const SurfacePolygons& s
     data->GetCellData()->AddArray(a);
   }
 
-  std::error_code ec;
-  std::filesystem::create_directories(file.parent_path(), ec);
-  if (ec) throw core::Error("cannot create the folder " + file.parent_path().string() + ": " + ec.message());
-  const std::filesystem::path tmp = temporaryPathFor(file);
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetFileName(tmp.c_str());
-  writer->SetInputData(data);
-  writer->SetDataModeToAppended();
-  writer->EncodeAppendedDataOff();  // raw binary, not base64
-  writer->SetCompressorTypeToNone();
-  writer->SetByteOrderToLittleEndian();
-  if (writer->Write() != 1) {
-    std::filesystem::remove(tmp, ec);
-    throw core::Error("VTK could not write " + file.string() + " (disk full or folder not writable?)");
-  }
-  commitTemporary(tmp, file);
+  writePolyDataFile(file, data);
 }
 
 }  // namespace gcsph::io

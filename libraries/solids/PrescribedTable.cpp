@@ -1,4 +1,5 @@
 #include "solids/PrescribedTable.hpp"
+#include "solids/DictionaryLookup.hpp"
 
 #include "core/Error.hpp"
 
@@ -6,12 +7,9 @@
 
 namespace gcsph::solids {
 
-namespace {
+using detail::scoped;
 
-std::string scoped(const core::Dictionary& d, const std::string& key)
-{
-  return d.scope().empty() ? key : d.scope() + "/" + key;
-}
+namespace {
 
 std::vector<Eigen::Vector3d> vectors(const core::Dictionary& d, const char* key)
 {

@@ -1,4 +1,5 @@
 #include "solids/ShapeDictionary.hpp"
+#include "solids/DictionaryLookup.hpp"
 
 #include "core/Error.hpp"
 #include "geometry/CompoundBuilders.hpp"
@@ -13,26 +14,11 @@
 
 namespace gcsph::solids {
 
+using detail::number;
+using detail::scoped;
+using detail::whereOf;
+
 namespace {
-
-std::string number(double v)
-{
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
-
-std::string scoped(const core::Dictionary& d, const std::string& key)
-{
-  return d.scope().empty() ? key : d.scope() + "/" + key;
-}
-
-const core::SourceLocation& whereOf(const core::Dictionary& d, const std::string& key)
-{
-  const core::DictionaryEntry* e = d.findEntry(key);
-  return e ? e->where : d.where();
-}
 
 // A required length, > 0 (the reader has already rejected nan and inf).
 double positive(const core::Dictionary& d, const std::string& key, const std::string& body)

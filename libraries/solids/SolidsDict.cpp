@@ -1,4 +1,5 @@
 #include "solids/SolidsDict.hpp"
+#include "solids/DictionaryLookup.hpp"
 
 #include "core/Error.hpp"
 #include "geometry/Sphere.hpp"
@@ -11,26 +12,11 @@
 
 namespace gcsph::solids {
 
+using detail::number;
+using detail::scoped;
+using detail::whereOf;
+
 namespace {
-
-std::string number(double v)
-{
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
-
-std::string scoped(const core::Dictionary& d, const std::string& key)
-{
-  return d.scope().empty() ? key : d.scope() + "/" + key;
-}
-
-const core::SourceLocation& whereOf(const core::Dictionary& d, const std::string& key)
-{
-  const core::DictionaryEntry* e = d.findEntry(key);
-  return e ? e->where : d.where();
-}
 
 Eigen::Vector3d vector3(const std::array<double, 3>& a)
 {

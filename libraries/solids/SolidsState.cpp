@@ -1,4 +1,5 @@
 #include "solids/SolidsState.hpp"
+#include "solids/DictionaryLookup.hpp"
 
 #include "core/Dictionary.hpp"
 #include "core/Error.hpp"
@@ -9,6 +10,9 @@
 #include <sstream>
 
 namespace gcsph::solids {
+
+using detail::scoped;
+using detail::whereOf;
 
 namespace {
 
@@ -59,17 +63,6 @@ std::vector<core::DictionaryItem> items(const Eigen::Vector3d& v, const std::str
 }
 
 // --- reading ---
-
-std::string scoped(const core::Dictionary& d, const std::string& key)
-{
-  return d.scope().empty() ? key : d.scope() + "/" + key;
-}
-
-const core::SourceLocation& whereOf(const core::Dictionary& d, const std::string& key)
-{
-  const core::DictionaryEntry* e = d.findEntry(key);
-  return e ? e->where : d.where();
-}
 
 [[noreturn]] void fail(const core::Dictionary& d, const std::string& key, const std::string& body,
                        const std::string& message)

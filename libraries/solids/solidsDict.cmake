@@ -4,6 +4,7 @@
 # gcsphFillFluid (FluidCarving) and the surface polygons for ParaView (BodySurfaceMesh).
 # Host only.
 list(APPEND GCSPH_SOLIDS_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/DictionaryLookup.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ShapeDictionary.cpp
   ${CMAKE_CURRENT_LIST_DIR}/PrescribedTable.cpp
   ${CMAKE_CURRENT_LIST_DIR}/SolidsDict.cpp
