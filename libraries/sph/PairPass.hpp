@@ -8,6 +8,11 @@
 // on the execution space of exec. A neighbour at r = 0 (coincident particles) is skipped:
 // e_ij and every operator of NUMERICS.md are undefined there.
 // The neighbour view NV follows the contract of the neighbour search (forEachNeighbour).
+// An accumulator with a bool member `active` that begin() sets false (a particle the pass
+// does not compute: a fluid particle in a boundary pass) skips the neighbour loop; finish()
+// is still called. Measured (tests/benchmarks/RESULTS.md, 2026-12-16): without the skip the
+// boundary passes (25) and (27) walked every fluid particle's ~100 neighbours for nothing
+// and cost as much as a fluid pass.
 #include "parallel/Exec.hpp"
 #include "parallel/Macros.hpp"
 #include "parallel/ParallelFor.hpp"
@@ -30,9 +35,13 @@ struct PairPassFunctor {
     using Real = typename Eval::RealType;
     const Index i = begin + k;
     typename Eval::Accumulator acc = eval.begin(i);
-    nv.forEachNeighbour(i, [&](Index j, const Vec3<Real>& rij, Real r2) {
-      if (r2 > Real(0)) eval.pair(acc, i, j, rij, std::sqrt(r2));
-    });
+    bool walk = true;
+    if constexpr (requires { bool(acc.active); })
+      walk = acc.active;
+    if (walk)
+      nv.forEachNeighbour(i, [&](Index j, const Vec3<Real>& rij, Real r2) {
+        if (r2 > Real(0)) eval.pair(acc, i, j, rij, std::sqrt(r2));
+      });
     eval.finish(i, acc);
   }
 };
