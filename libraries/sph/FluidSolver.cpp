@@ -198,8 +198,9 @@ template <class Real> void FluidSolver<Real>::partitionFluidFirst()
   store_.reorder(exec_, permutation_);
 }
 
-template <class Real> void FluidSolver<Real>::evaluateRates(const CsrNeighbourView<Real>& nv)
+template <class Real> void FluidSolver<Real>::evaluateRates()
 {
+  const CsrNeighbourView<Real>& nv = nv_;
   const Index n = store_.size();
   const ParticleRange all = ParticleRange::all(n);
   auto v = store_.view();
@@ -225,7 +226,7 @@ template <class Real> void FluidSolver<Real>::evaluateRates(const CsrNeighbourVi
   timer_.mark("wall pressure (25)");
   parallel::fill(exec_, boundaryFellBack_.view(), std::int32_t(0));
   wallPressure<Real>(exec_, kernel_, nv, volume_.cview(),
-                     WallPressureInputs<Real>{c.kind, c.normal, c.rho, c.p, lapU_.cview(), {}, nu, g, minEigenRatioB,
+                     WallPressureInputs<Real>{c.kind, c.normal, c.rho, c.p, lapU_.cview(), wallAccel_.cview(), nu, g, minEigenRatioB,
                                               settings_.wallViscousTerm},
                      all, WallPressureOutput<Real>{pNew_.view(), boundaryFellBack_.view()});
   timer_.mark("symmetry (27)");
@@ -249,61 +250,110 @@ template <class Real> void FluidSolver<Real>::evaluateRates(const CsrNeighbourVi
   parallel::parallelFor(exec_, n, MomentumRate<Real>{c.kind, accel_.cview(), lapU_.cview(), nu, g, dudt_.view()});
 }
 
+template <class Real> void FluidSolver<Real>::useWallAcceleration()
+{
+  wallAccel_ = Array<Vec3<Real>>(exec_.backend, store_.size());
+  wallAccel_.zero();
+}
+
 template <class Real> void FluidSolver<Real>::step()
 {
-  const Index n = store_.size();
-  const Real dt = static_cast<Real>(settings_.dt);
+  sortParticles();
+  buildNeighbours();
+  evaluateRates();
+  predictorStage();
+  evaluateRates();
+  correctorStage();
+  shiftParticles();
+  guardBoxFaces();
+  finishStep();
+}
+
+template <class Real> void FluidSolver<Real>::sortParticles()
+{
   timer_.mark("sort by cell");
-  {
-    const parallel::Span<const Index> perm = search_.sort(store_.position().cview());
-    parallel::copyBytes(exec_.backend, permutation_.data(), exec_.backend, perm.data(), permutation_.bytes());
-    store_.reorder(exec_, permutation_);
-  }
+  const parallel::Span<const Index> perm = search_.sort(store_.position().cview());
+  parallel::copyBytes(exec_.backend, permutation_.data(), exec_.backend, perm.data(), permutation_.bytes());
+  store_.reorder(exec_, permutation_);
+}
+
+template <class Real> void FluidSolver<Real>::buildNeighbours()
+{
   timer_.mark("neighbour list (CSR)");
-  const CsrNeighbourView<Real> nv = [&] {
-    const auto positions = store_.position().cview();
-    search_.buildCsr(positions);
-    return search_.csr(positions);
-  }();
-  auto v = store_.view();
-  const auto c = store_.cview();
+  const auto positions = store_.position().cview();
+  search_.buildCsr(positions);
+  nv_ = search_.csr(positions);
   timer_.mark("integration");
   copyArray(exec_, u0_, store_.velocity());
   copyArray(exec_, rho0_, store_.rho());
-  const StepStartState<Real> start{u0_.cview(), rho0_.cview()};
-  const FluidRates<Real> rates{dudt_.cview(), drhodt_.cview()};
+}
 
-  evaluateRates(nv);
+template <class Real> void FluidSolver<Real>::predictorStage()
+{
+  const Index n = store_.size();
+  auto v = store_.view();
+  const auto c = store_.cview();
   timer_.mark("integration");
-  parallel::parallelFor(exec_, n, PredictorStage<Real>{c.kind, start, rates, dt, eos_, v.velocity, v.rho, v.p});
-  evaluateRates(nv);
+  parallel::parallelFor(exec_, n,
+                        PredictorStage<Real>{c.kind, StepStartState<Real>{u0_.cview(), rho0_.cview()},
+                                             FluidRates<Real>{dudt_.cview(), drhodt_.cview()},
+                                             static_cast<Real>(settings_.dt), eos_, v.velocity, v.rho, v.p});
+}
+
+template <class Real> void FluidSolver<Real>::correctorStage()
+{
+  const Index n = store_.size();
+  const Real dt = static_cast<Real>(settings_.dt);
+  auto v = store_.view();
+  const auto c = store_.cview();
   timer_.mark("integration");
-  parallel::parallelFor(exec_, n, CorrectorStage<Real>{c.kind, start, rates, dt, eos_, v.velocity, v.rho, v.p});
+  parallel::parallelFor(exec_, n,
+                        CorrectorStage<Real>{c.kind, StepStartState<Real>{u0_.cview(), rho0_.cview()},
+                                             FluidRates<Real>{dudt_.cview(), drhodt_.cview()}, dt, eos_, v.velocity,
+                                             v.rho, v.p});
   parallel::parallelFor(exec_, n, PositionUpdate<Real>{c.kind, c.velocity, dt, v.position});
+}
 
-  if (settings_.beta > 0) {
-    timer_.mark("shifting (17)-(19)");
-    const Real uMax = parallel::reduceMax<Real>(exec_, n, FluidSpeed<Real>{c.kind, c.velocity}, ws_);
-    const ShiftingInputs<Real> in{c.kind,
-                                  c.normal,
-                                  static_cast<Real>(settings_.support * settings_.delta0),
-                                  static_cast<Real>(settings_.delta0),
-                                  static_cast<Real>(settings_.beta) * uMax * dt,
-                                  settings_.shiftMirror ? static_cast<Real>(settings_.delta0 / 2) : Real(INFINITY),
-                                  settings_.shiftMirror,
-                                  box_};
-    parallel::parallelFor(exec_, n,
-                          ShiftingDisplacement<Real, CsrNeighbourView<Real>>{nv, in, shift_.view(),
-                                                                             search_.cellWalk(c.position)});
-    parallel::parallelFor(exec_, n,
-                          ShiftingApply<Real>{c.kind, shift_.cview(), gradU_.cview(), gradP_.cview(), eos_, v.position,
-                                              v.velocity, v.rho, v.p});
-  }
+template <class Real> void FluidSolver<Real>::shiftParticles()
+{
+  if (!(settings_.beta > 0))
+    return;
+  const Index n = store_.size();
+  const Real dt = static_cast<Real>(settings_.dt);
+  auto v = store_.view();
+  const auto c = store_.cview();
+  timer_.mark("shifting (17)-(19)");
+  const Real uMax = parallel::reduceMax<Real>(exec_, n, FluidSpeed<Real>{c.kind, c.velocity}, ws_);
+  const ShiftingInputs<Real> in{c.kind,
+                                c.normal,
+                                static_cast<Real>(settings_.support * settings_.delta0),
+                                static_cast<Real>(settings_.delta0),
+                                static_cast<Real>(settings_.beta) * uMax * dt,
+                                settings_.shiftMirror ? static_cast<Real>(settings_.delta0 / 2) : Real(INFINITY),
+                                settings_.shiftMirror,
+                                box_};
+  parallel::parallelFor(exec_, n,
+                        ShiftingDisplacement<Real, CsrNeighbourView<Real>>{nv_, in, shift_.view(),
+                                                                           search_.cellWalk(c.position)});
+  parallel::parallelFor(exec_, n,
+                        ShiftingApply<Real>{c.kind, shift_.cview(), gradU_.cview(), gradP_.cview(), eos_, v.position,
+                                            v.velocity, v.rho, v.p});
+}
+
+template <class Real> void FluidSolver<Real>::guardBoxFaces()
+{
+  const Index n = store_.size();
+  auto v = store_.view();
+  const auto c = store_.cview();
   timer_.mark("guard");
   parallel::parallelFor(exec_, n,
                         FluidStepGuard<Real>{c.kind, box_, static_cast<Real>(settings_.delta0 / 4), v.position,
                                              v.velocity, intervened_.view()});
   guardInterventions_ += parallel::reduceSum<Index>(exec_, n, CountInt{intervened_.cview()}, ws_);
+}
+
+template <class Real> void FluidSolver<Real>::finishStep()
+{
   timer_.mark("partition fluid first");
   partitionFluidFirst();
   timer_.finish();

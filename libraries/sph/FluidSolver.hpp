@@ -27,6 +27,15 @@
 //
 // Shifting uses the gradients of the last stage (at r^n, state f*) for the Taylor
 // correction (18)-(19) and the step's neighbour list with the moved positions (Shifting.hpp).
+//
+// The phases of step() are public for a step that couples more to the fluid
+// (solids::CoupledSolver: rigid bodies): step() is exactly
+//   sortParticles(); buildNeighbours(); evaluateRates(); predictorStage(); evaluateRates();
+//   correctorStage(); shiftParticles(); guardBoxFaces(); finishStep();
+// and a caller may set the boundary particles' kinematics between them through fields()
+// (positions, normals and velocities of solid-surface particles; never the fluid's) and
+// wallAcceleration() (the (du/dt)_i of (25), once useWallAcceleration() has sized it). A
+// fluid-only run never sizes that array and pays nothing for it.
 #include "parallel/DeviceArray.hpp"
 #include "parallel/Exec.hpp"
 #include "parallel/StageTimer.hpp"
@@ -61,6 +70,31 @@ public:
   // non-periodic axis despite the guard (cannot happen with finite positions) or became NaN.
   void step();
 
+  // The phases of step(), in its order (see above).
+  void sortParticles();   // sort by cell (DomainCheckError as step), the store reordered
+  void buildNeighbours(); // the step's CSR list at the current positions; saves f^n
+  void evaluateRates();   // F at the state the store holds (the step's list)
+  void predictorStage();  // (20)
+  void correctorStage();  // (21)-(22), then the positions (23)
+  void shiftParticles();  // (17)-(19) (nothing when beta = 0)
+  void guardBoxFaces();   // FluidStepGuard at the box faces, counted
+  void finishStep();      // the canonical order: fluid first
+
+  // Between the phases: writable fields of the store (same order as store()); the step's
+  // neighbour list (valid from buildNeighbours() to finishStep()); grad^c u of every
+  // particle from the last evaluateRates(); the box.
+  typename Store::View fields() { return store_.view(); }
+  const CsrNeighbourView<Real>& neighbours() const { return nv_; }
+  parallel::Span<const Mat3<Real>> velocityGradient() const { return gradU_.cview(); }
+  const PeriodicBox<Real>& box() const { return box_; }
+  // The boundary acceleration (du/dt)_i of (25), one entry per particle in the store's
+  // order (size 0, i.e. zero everywhere, until useWallAcceleration()). The caller fills it
+  // after every sortParticles(): it is not a field of the store and is not reordered.
+  void useWallAcceleration();
+  parallel::Span<Vec3<Real>> wallAcceleration() { return wallAccel_.view(); }
+  // Starts a named stage of the profile (a string literal) for work done between phases.
+  void markStage(const char* name) { timer_.mark(name); }
+
   // The instability stop (NUMERICS.md, Diagnostics): a boundary particle whose pressure
   // (25)/(27) is at or below the tensile limit -rho0 cs^2/gamma of (4) (checked first: its
   // density is then 0, its volume infinite, and NaN reaches the fluid within the step), or NaN,
@@ -82,7 +116,6 @@ public:
 
 private:
   void partitionFluidFirst();
-  void evaluateRates(const CsrNeighbourView<Real>& nv);
 
   parallel::Exec exec_;
   FluidSolverSettings settings_;
@@ -92,12 +125,14 @@ private:
   QuinticKernel<Real> kernel_;
   PeriodicBox<Real> box_;
   NeighbourSearch<Real> search_;
+  CsrNeighbourView<Real> nv_{};
   parallel::Workspace ws_;
   template <class T> using Array = parallel::DeviceArray<T>;
   Array<Index> permutation_;
   Array<std::uint32_t> keys_;
   Array<Real> volume_, rho0_, drhodt_, pNew_;
   Array<Vec3<Real>> u0_, dudt_, lapU_, gradP_, accel_, uNew_, shift_;
+  Array<Vec3<Real>> wallAccel_; // (du/dt) of (25); size 0 unless useWallAcceleration()
   Array<Mat3<Real>> gradU_;
   Array<SymTensor3<Real>> b_, bhat_;
   Array<std::int32_t> flags_, boundaryFellBack_, intervened_;

@@ -1,8 +1,18 @@
 // gcsphSolve: the gradient-corrected WCSPH solver (DESIGN.md, Executables; issue 4: the
-// fluid part). Reads a case (SolveControl.hpp lists every setting and its default), the
-// start time folder (clouds fluid and boundary), advances the fluid with sph::FluidSolver
-// and writes time folders (TimeFolderWriter: atomic) with the same fields gcsphFillFluid
-// writes, and postProcessing/diagnostics/<startTime>/diagnostics.dat, one row per write.
+// fluid part, issue 5: the rigid bodies). Reads a case (SolveControl.hpp lists every
+// setting and its default), the start time folder (clouds fluid and boundary), advances the
+// fluid with sph::FluidSolver and writes time folders (TimeFolderWriter: atomic) with the
+// same fields gcsphFillFluid writes, and postProcessing/diagnostics/<startTime>/diagnostics.dat,
+// one row per write.
+//
+// Rigid bodies: when the start time folder holds `solids` (0/solids from gcsphMeshSolids,
+// later times from this solver) the run is coupled (solids::CoupledSolver: the bodies'
+// state from <start>/solids, the gravity on them from constant/solidsDict; SolidsControl.hpp).
+// Every write then also puts the bodies' state and loads into <time>/solids, inside the
+// time folder (written and renamed with it), and one row per body into
+// postProcessing/solids/<startTime>/<body>.dat (io::SolidsSeriesWriter; a first row at the
+// start time), and the write's log line names each body's hydrodynamic force (31) and
+// velocity. Without `solids` the run is the fluid's alone, unchanged.
 //
 // Stops:
 //   endTime reached                  -> last time written, exit 0
@@ -14,7 +24,9 @@
 // Restart: startFrom latestTime continues from the last time folder; on the CPU a run
 // split in two gives the same files, bit for bit, as one run (FluidSolver keeps its state
 // in the store only, in the order the clouds are written; binary output is exact, ascii
-// output is exact to the digits FieldIO writes).
+// output is exact to the digits FieldIO writes); with bodies too (<time>/solids holds their
+// state and last loads in round-trip digits, CoupledSolver.hpp says why that suffices).
+#include "SolidsControl.hpp"
 #include "SolveControl.hpp"
 #include "core/Banner.hpp"
 #include "core/CaseDirectory.hpp"
@@ -23,9 +35,12 @@
 #include "core/Log.hpp"
 #include "core/TimeFolderWriter.hpp"
 #include "core/TimeName.hpp"
+#include "io/SolidsSeriesWriter.hpp"
 #include "parallel/Backend.hpp"
 #include "particles/CloudIO.hpp"
 #include "particles/ParticleStore.hpp"
+#include "solids/CoupledSolver.hpp"
+#include "solids/SolidsState.hpp"
 #include "sph/FluidSolver.hpp"
 
 #include <chrono>
@@ -35,7 +50,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
+#include <vector>
 
 using namespace gcsph;
 
@@ -51,10 +68,11 @@ extern "C" void requestStop(int)
 
 template <class Real> using Store = particles::ParticleStore<Real>;
 
-// Particles [begin, end) of a host store.
+// Particles [begin, end) of a host store (with its body frame, if it has one).
 template <class Real> Store<Real> slice(const Store<Real>& all, Index begin, Index end)
 {
   Store<Real> s(parallel::Backend::cpu, end - begin);
+  s.setBodyFrame(all.hasBodyFrame());
   auto o = s.view();
   const auto a = all.cview();
   for (Index i = begin; i < end; ++i) {
@@ -68,6 +86,10 @@ template <class Real> Store<Real> slice(const Store<Real>& all, Index begin, Ind
     o.normal[k] = a.normal[i];
     o.area[k] = a.area[i];
     o.bodyId[k] = a.bodyId[i];
+    if (all.hasBodyFrame()) {
+      o.bodyPosition[k] = a.bodyPosition[i];
+      o.bodyNormal[k] = a.bodyNormal[i];
+    }
   }
   return s;
 }
@@ -79,13 +101,47 @@ std::string num(double v, int digits = 6)
   return buf;
 }
 
+std::string vec(const Eigen::Vector3d& v, int digits = 6)
+{
+  return "(" + num(v.x(), digits) + " " + num(v.y(), digits) + " " + num(v.z(), digits) + ")";
+}
+
+core::Vector row3(const Eigen::Vector3d& v)
+{
+  return {v.x(), v.y(), v.z()};
+}
+
+// One row of postProcessing/solids/<startTime>/<body>.dat.
+io::SolidsSeriesRow seriesRow(double time, const solids::BodyRecord& r)
+{
+  const solids::RigidBodyState& s = r.body.state;
+  io::SolidsSeriesRow row;
+  row.time = time;
+  row.position = row3(s.position);
+  row.orientation = {s.orientation.w(), s.orientation.x(), s.orientation.y(), s.orientation.z()};
+  row.velocity = row3(s.velocity);
+  row.angularVelocity = row3(s.angularVelocity);
+  row.pressureForce = row3(r.loads.pressureForce);
+  row.viscousForce = row3(r.loads.viscousForce);
+  row.contactForce = row3(r.loads.contactForce);
+  row.pressureMoment = row3(r.loads.pressureMoment);
+  row.viscousMoment = row3(r.loads.viscousMoment);
+  row.contactMoment = row3(r.loads.contactMoment);
+  return row;
+}
+
 template <class Real> class Run {
 public:
   Run(const core::CaseDirectory& caseDir, const solve::SolveControl& control, const parallel::Exec& exec,
-      const core::CaseDirectory::Time& start, core::Log& log)
-      : caseDir_(caseDir), control_(control), log_(log), start_(start),
-        solver_(exec, control.fluid, particles::readFluidAndBoundary<Real>(caseDir.timePath(start.name)))
+      const core::CaseDirectory::Time& start, const std::optional<solve::SolidsControl>& bodies, core::Log& log)
+      : caseDir_(caseDir), control_(control), log_(log), start_(start)
   {
+    const Store<Real> particles = particles::readFluidAndBoundary<Real>(caseDir.timePath(start.name));
+    if (bodies)
+      coupled_ = std::make_unique<solids::CoupledSolver<Real>>(exec, control.fluid, particles, bodies->bodies,
+                                                               bodies->gravity, start.value);
+    else
+      fluidOnly_ = std::make_unique<sph::FluidSolver<Real>>(exec, control.fluid, particles);
     const std::filesystem::path dir = caseDir.root() / "postProcessing" / "diagnostics" / start.name;
     std::filesystem::create_directories(dir);
     diagnosticsFile_ = dir / "diagnostics.dat";
@@ -95,6 +151,8 @@ public:
            "guardInterventions\n";
     if (!out)
       throw core::Error("cannot write " + diagnosticsFile_.string());
+    if (coupled_)
+      startBodies();
   }
 
   int loop()
@@ -107,23 +165,26 @@ public:
       return 0;
     }
     log_.info("Time step " + num(dt, 8) + " s, " + std::to_string(nSteps) + " steps to endTime " +
-              num(control_.endTime) + ", " + std::to_string(solver_.store().size()) + " particles (" +
-              std::to_string(solver_.fluidCount()) + " fluid)");
+              num(control_.endTime) + ", " + std::to_string(fluid().store().size()) + " particles (" +
+              std::to_string(fluid().fluidCount()) + " fluid)");
     const long long stepsPerWrite =
         control_.writeControl == solve::WriteControl::timeStep ? static_cast<long long>(control_.writeInterval) : 0;
     double nextWrite = start_.value + control_.writeInterval;
     const auto wallStart = std::chrono::steady_clock::now();
     auto lastReport = wallStart;
     for (long long step = 1; step <= nSteps; ++step) {
-      solver_.step();
+      if (coupled_)
+        coupled_->step(start_.value + static_cast<double>(step - 1) * dt);
+      else
+        fluidOnly_->step();
       const double t = start_.value + static_cast<double>(step) * dt;
-      if (const auto bad = solver_.checkStability()) {
+      if (const auto bad = checkStability()) {
         std::ostringstream os;
         os << "the simulation went unstable at step " << step << ", time " << num(t, 10) << ": " << bad->kind
            << " particle " << bad->particle << " at (" << bad->x << " " << bad->y << " " << bad->z << ") has ";
         if (bad->reason == "cavitation")
           os << "p = " << bad->value << " Pa from the boundary condition (25)/(27), at or below the tensile "
-             << "limit -rho0 cs^2/gamma = " << solver_.equationOfState().tensileLimit()
+             << "limit -rho0 cs^2/gamma = " << fluid().equationOfState().tensileLimit()
              << " Pa of the equation of state (4), which has no density there";
         else if (bad->reason == "NaN")
           os << "a NaN in its state";
@@ -152,7 +213,7 @@ public:
         const double elapsed = std::chrono::duration<double>(now - wallStart).count();
         const double eta = elapsed / static_cast<double>(step) * static_cast<double>(nSteps - step);
         const double rate =
-            static_cast<double>(solver_.store().size()) * static_cast<double>(step) / (elapsed > 0 ? elapsed : 1e-300);
+            static_cast<double>(fluid().store().size()) * static_cast<double>(step) / (elapsed > 0 ? elapsed : 1e-300);
         log_.info("Step " + std::to_string(step) + "/" + std::to_string(nSteps) + "  time " + num(t) + "  dt " +
                   num(dt) + "  ETA " + num(eta, 3) + " s  " + num(rate, 3) + " particle-steps/s");
       }
@@ -168,20 +229,70 @@ public:
   }
 
 private:
+  const sph::FluidSolver<Real>& fluid() const { return coupled_ ? coupled_->fluid() : *fluidOnly_; }
+  std::optional<sph::FluidSolverInstability> checkStability()
+  {
+    return coupled_ ? coupled_->checkStability() : fluidOnly_->checkStability();
+  }
+  sph::FluidSolverDiagnostics diagnostics() { return coupled_ ? coupled_->diagnostics() : fluidOnly_->diagnostics(); }
+  std::vector<parallel::StageTimer::Stage> profile() { return coupled_ ? coupled_->profile() : fluidOnly_->profile(); }
+
+  // The bodies at the start: their settings in the log, the series files with their first row.
+  void startBodies()
+  {
+    const std::vector<solids::BodyRecord> records = coupled_->records();
+    const Eigen::Vector3d& g = coupled_->gravity();
+    log_.info("Rigid bodies: " + std::to_string(records.size()) + ", gravity on them " + vec(g) + " m/s^2, (28) with " +
+              (coupled_->buoyancyDensity() > 0 ? "rho_f = rho0 = " + num(coupled_->buoyancyDensity()) +
+                                                     " kg/m^3 (the fluid feels no gravity)"
+                                               : std::string("rho_f = 0 (the fluid's pressure carries the buoyancy: "
+                                                             "constant/g applyToFluid yes)")));
+    for (std::size_t b = 0; b < records.size(); ++b) {
+      const solids::RigidBody& r = records[b].body;
+      const solids::BodyLoads& l = records[b].loads;
+      log_.info("Body " + std::to_string(b) + " '" + r.name + "': motion " + solids::motionName(r.motion) +
+                ", density " + num(r.density) + " kg/m^3, volume " + num(r.volume) + " m^3, mass " + num(r.mass) +
+                " kg, " + std::to_string(coupled_->surfaceCounts()[b]) + " surface particles");
+      log_.info("  position " + vec(r.state.position) + " m, orientation (w x y z) (" + num(r.state.orientation.w()) +
+                " " + num(r.state.orientation.x()) + " " + num(r.state.orientation.y()) + " " +
+                num(r.state.orientation.z()) + "), velocity " + vec(r.state.velocity) + " m/s, angular velocity " +
+                vec(r.state.angularVelocity) + " rad/s");
+      log_.info("  inertia diagonal (body frame, about the centre) " + vec(r.inertiaBody.diagonal()) +
+                " kg m^2; weight and buoyancy (28) " + vec(l.gravityForce) + " N; hydrodynamic force at the start " +
+                vec(l.pressureForce + l.viscousForce) + " N");
+      if (r.motion == solids::BodyMotion::prescribed)
+        log_.info("  prescribed table of " + std::to_string(r.prescribed.times.size()) + " rows, t in [" +
+                  num(r.prescribed.times.front()) + ", " + num(r.prescribed.times.back()) + "] s");
+      io::SolidsSeriesHeader h;
+      h.body = r.name;
+      h.density = r.density;
+      h.volume = r.volume;
+      h.mass = r.mass;
+      h.projectedArea = records[b].projectedArea;
+      h.characteristicLength = records[b].characteristicLength;
+      h.fluidDensity = control_.fluid.rho0;
+      h.nu = control_.fluid.nu;
+      h.gravity = row3(g);
+      series_.emplace_back(caseDir_.root(), start_.name, h);
+      series_.back().writeRow(seriesRow(start_.value, records[b]));
+    }
+    log_.info("Bodies' time series in " + series_.front().path().parent_path().string());
+  }
+
   // The -profile table: per stage the time, the time per step and the share of the steps'
   // total; what is left of the wall time is writes, progress output and host work.
   void reportProfile(long long steps, std::chrono::steady_clock::duration wall)
   {
     if (!control_.fluid.profile || steps <= 0)
       return;
-    const auto stages = solver_.profile();
+    const auto stages = profile();
     double total = 0;
     for (const auto& st : stages)
       total += st.seconds;
     const double wallS = std::chrono::duration<double>(wall).count();
     std::ostringstream os;
-    os << "Profile over " << steps << " steps (" << solver_.store().size() << " particles; "
-       << (solver_.exec().onDevice() ? "device time between CUDA events" : "host clock") << "):\n";
+    os << "Profile over " << steps << " steps (" << fluid().store().size() << " particles; "
+       << (fluid().exec().onDevice() ? "device time between CUDA events" : "host clock") << "):\n";
     char line[160];
     std::snprintf(line, sizeof line, "  %-30s %12s %12s %7s %8s\n", "stage", "total [s]", "per step [ms]", "share",
                   "entries");
@@ -194,7 +305,7 @@ private:
     }
     std::snprintf(line, sizeof line, "  %-30s %12.4f %12.4f  (%.3g particle-steps/s)\n", "all stages", total,
                   1e3 * total / static_cast<double>(steps),
-                  static_cast<double>(solver_.store().size()) * static_cast<double>(steps) / (total > 0 ? total : 1e-300));
+                  static_cast<double>(fluid().store().size()) * static_cast<double>(steps) / (total > 0 ? total : 1e-300));
     os << line;
     std::snprintf(line, sizeof line, "  %-30s %12.4f %12.4f\n", "wall time of the loop", wallS,
                   1e3 * wallS / static_cast<double>(steps));
@@ -205,15 +316,22 @@ private:
   void writeTime(double t)
   {
     const std::string name = core::timeName(t, control_.timePrecision);
-    const Store<Real> host(solver_.store(), parallel::Backend::cpu);
-    const Index nf = solver_.fluidCount();
+    const Store<Real> host(fluid().store(), parallel::Backend::cpu);
+    const Index nf = fluid().fluidCount();
     core::TimeFolderWriter writer(caseDir_, name);
     particles::writeCloud(writer.path(), "fluid", slice(host, 0, nf), particles::CloudLayout::fluid,
                           control_.writeFormat, name);
     particles::writeCloud(writer.path(), "boundary", slice(host, nf, host.size()), particles::CloudLayout::boundary,
                           control_.writeFormat, name);
+    std::vector<solids::BodyRecord> bodies;
+    if (coupled_) {
+      bodies = coupled_->records();
+      solids::writeSolidsState(solids::solidsStatePath(writer.path()), bodies, name);
+    }
     writer.commit();
-    const sph::FluidSolverDiagnostics d = solver_.diagnostics();
+    for (std::size_t b = 0; b < bodies.size(); ++b)
+      series_[b].writeRow(seriesRow(t, bodies[b]));
+    const sph::FluidSolverDiagnostics d = diagnostics();
     std::ofstream out(diagnosticsFile_, std::ios::app);
     out << name << ' ' << num(d.kineticEnergy, 10) << ' ' << num(d.maxSpeed, 10) << ' ' << num(d.minDensityRatio, 10)
         << ' ' << num(d.maxDensityRatio, 10) << ' ' << d.fallbacksB << ' ' << d.fallbacksBhat << ' '
@@ -223,14 +341,29 @@ private:
     log_.info("Wrote time " + name + ": kinetic energy " + num(d.kineticEnergy) + " J, max |u| " + num(d.maxSpeed) +
               " m/s, rho/rho0 in [" + num(d.minDensityRatio, 8) + ", " + num(d.maxDensityRatio, 8) + "], fallbacks B " +
               std::to_string(d.fallbacksB) + " Bhat " + std::to_string(d.fallbacksBhat) + " boundary " +
-              std::to_string(d.boundaryFallbacks) + ", guard interventions " + std::to_string(d.guardInterventions));
+              std::to_string(d.boundaryFallbacks) + ", guard interventions " + std::to_string(d.guardInterventions) +
+              (coupled_ ? " (at bodies " + std::to_string(coupled_->bodyGuardInterventions()) + ")" : std::string()) +
+              bodyLoads(bodies));
+  }
+
+  // "; body 'ball' F_d (x y z) N, U (x y z) m/s" per body: the hydrodynamic force (31) of
+  // the last step and the velocity.
+  static std::string bodyLoads(const std::vector<solids::BodyRecord>& bodies)
+  {
+    std::string s;
+    for (const auto& r : bodies)
+      s += "; body '" + r.body.name + "' F_d " + vec(r.loads.pressureForce + r.loads.viscousForce) + " N, U " +
+           vec(r.body.state.velocity) + " m/s";
+    return s;
   }
 
   const core::CaseDirectory& caseDir_;
   const solve::SolveControl& control_;
   core::Log& log_;
   core::CaseDirectory::Time start_;
-  sph::FluidSolver<Real> solver_;
+  std::unique_ptr<sph::FluidSolver<Real>> fluidOnly_;     // a case without bodies
+  std::unique_ptr<solids::CoupledSolver<Real>> coupled_;  // a case with bodies
+  std::vector<io::SolidsSeriesWriter> series_;            // per body, with bodies
   std::filesystem::path diagnosticsFile_;
 };
 
@@ -278,14 +411,17 @@ int run(int argc, char* argv[])
   log.settings("Settings of system/particleDict", dicts.particleDict.settingsUsed());
   if (dicts.g)
     log.settings("Settings of constant/g", dicts.g->settingsUsed());
+  const std::optional<solve::SolidsControl> bodies = solve::readSolidsControl(caseDir, caseDir.timePath(start.name));
+  if (bodies)
+    log.settings("Settings of constant/solidsDict", bodies->settings);
   log.info(std::string("deltaT ") + (control.autoDeltaT ? "auto, (24): " : "") + num(control.fluid.dt, 10) +
            " s; precision " + (control.doublePrecision ? "double" : "float") + "; back-end " +
            std::string(parallel::backendName(exec.backend)) + "; starting from time " + start.name);
 
   std::signal(SIGINT, requestStop);
   std::signal(SIGTERM, requestStop);
-  const int rc = control.doublePrecision ? Run<double>(caseDir, control, exec, start, log).loop()
-                                         : Run<float>(caseDir, control, exec, start, log).loop();
+  const int rc = control.doublePrecision ? Run<double>(caseDir, control, exec, start, bodies, log).loop()
+                                         : Run<float>(caseDir, control, exec, start, bodies, log).loop();
   log.info("End");
   return rc;
 }

@@ -1,0 +1,188 @@
+// CoupledSolver<Real>: the coupled step (CoupledSolver.hpp). Host code: the particle work
+// runs in the launchers of FluidSolver, SolidSurfaceKinematics, SurfaceTraction and
+// SolidSurfaceGuard (kernel sources).
+#include "solids/CoupledSolver.hpp"
+
+#include "core/Error.hpp"
+#include "solids/SolidSurfaceGuard.hpp"
+#include "solids/SolidSurfaceKinematics.hpp"
+#include "solids/SurfaceTraction.hpp"
+
+#include <string>
+
+namespace gcsph::solids {
+
+namespace {
+
+using particles::ParticleKind;
+
+std::string vectorText(const Eigen::Vector3d& v)
+{
+  return "(" + std::to_string(v.x()) + " " + std::to_string(v.y()) + " " + std::to_string(v.z()) + ")";
+}
+
+// Surface particles per body; throws for a body with none.
+template <class Real>
+std::vector<Index> countSurfaceParticles(const particles::ParticleStore<Real>& store,
+                                         const std::vector<RigidBody>& bodies)
+{
+  const std::vector<ParticleKind> kind = store.kind().toHost();
+  const std::vector<std::int32_t> id = store.bodyId().toHost();
+  std::vector<Index> count(bodies.size(), 0);
+  bool any = false;
+  for (std::size_t i = 0; i < kind.size(); ++i)
+    if (kind[i] == ParticleKind::solidSurface) {
+      ++count[static_cast<std::size_t>(id[i])];  // ids checked by checkBodyIds
+      any = true;
+    }
+  if (any && !store.hasBodyFrame())
+    throw core::Error("the particles have solidSurface particles but no body-frame fields (bodyPosition, "
+                      "bodyNormal): run gcsphMeshSolids");
+  for (std::size_t b = 0; b < bodies.size(); ++b)
+    if (count[b] == 0)
+      throw core::Error("body '" + bodies[b].name + "' (bodyId " + std::to_string(b) +
+                        ") has no solidSurface particle in the boundary cloud: the fluid cannot act on it; run "
+                        "gcsphMeshSolids and gcsphFillFluid again");
+  return count;
+}
+
+}  // namespace
+
+template <class Real>
+CoupledSolver<Real>::CoupledSolver(const parallel::Exec& exec, const sph::FluidSolverSettings& settings,
+                                   const Store& particles, const std::vector<BodyRecord>& bodies,
+                                   const Eigen::Vector3d& gravity, double time)
+    : fluid_(exec, settings, particles), gravity_(gravity), table_(exec.backend), hydrodynamic_(exec.backend),
+      guardScratch_(exec.backend, particles.size()), ws_(exec.backend)
+{
+  if (bodies.empty())
+    throw core::Error("coupled solver: no bodies (a case without bodies runs the fluid solver alone)");
+  if (!gravity_.allFinite())
+    throw core::Error("coupled solver: gravity " + vectorText(gravity_) + " is not finite");
+  const Eigen::Vector3d gFluid(settings.gFluid.x, settings.gFluid.y, settings.gFluid.z);
+  if (gFluid != Eigen::Vector3d::Zero() && gFluid != gravity_)
+    throw core::Error("the body force on the fluid " + vectorText(gFluid) + " (constant/g, applyToFluid yes) " +
+                      "differs from the gravity on the solids " + vectorText(gravity_) +
+                      " (constant/solidsDict): with gravity on the fluid both must be the same vector");
+  // (28): the fluid's hydrostatic pressure holds the buoyancy when the fluid feels g.
+  buoyancyDensity_ = gFluid == Eigen::Vector3d::Zero() ? settings.rho0 : 0.0;
+  for (const BodyRecord& r : bodies) {
+    bodies_.push_back(r.body);
+    loads_.push_back(r.loads);
+    projectedArea_.push_back(r.projectedArea);
+    characteristicLength_.push_back(r.characteristicLength);
+  }
+  const auto c = fluid_.store().cview();
+  checkBodyIds(exec, c.kind, c.bodyId, static_cast<Index>(bodies_.size()));
+  surfaceCounts_ = countSurfaceParticles(fluid_.store(), bodies_);
+  fluid_.useWallAcceleration();
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    loads_[b].gravityForce = weightAndBuoyancy(bodies_[b], buoyancyDensity_, gravity_);
+    accelerations_.push_back(bodyAcceleration(bodies_[b], bodies_[b].state, loads_[b], time));
+  }
+  predicted_.resize(bodies_.size());
+  corrected_.resize(bodies_.size());
+}
+
+template <class Real> std::vector<BodyLoads> CoupledSolver<Real>::measure()
+{
+  fluid_.markStage("solids: loads (31)-(32), (28)");
+  const auto c = fluid_.store().cview();
+  const SurfaceTractionInputs<Real> in{c.kind,           c.bodyId, c.position, c.normal, c.area, c.p, c.rho,
+                                       fluid_.velocityGradient(), static_cast<Real>(fluid_.settings().nu)};
+  std::vector<BodyLoads> loads = hydrodynamic_(fluid_.exec(), c.n, in, bodies_, fluid_.box());
+  for (std::size_t b = 0; b < bodies_.size(); ++b)
+    loads[b].gravityForce = weightAndBuoyancy(bodies_[b], buoyancyDensity_, gravity_);
+  return loads;
+}
+
+template <class Real> void CoupledSolver<Real>::placeSurface()
+{
+  fluid_.markStage("solids: surface kinematics (33)");
+  const auto c = fluid_.store().cview();
+  const auto v = fluid_.fields();
+  solidSurfaceKinematics<Real>(fluid_.exec(), c.n, table_.view(),
+                               SolidSurfaceInputs<Real>{c.kind, c.bodyId, c.bodyPosition, c.bodyNormal},
+                               SolidSurfaceOutputs<Real>{v.position, v.normal, v.velocity, fluid_.wallAcceleration()},
+                               fluid_.box());
+}
+
+template <class Real> void CoupledSolver<Real>::step(double t)
+{
+  const double dt = fluid_.settings().dt;
+  const std::size_t nb = bodies_.size();
+  fluid_.sortParticles();
+  table_.upload(bodies_, accelerations_);
+  placeSurface();  // x^n, n^n, u^n and the last acceleration, in the sorted order
+  fluid_.buildNeighbours();
+
+  fluid_.evaluateRates();  // F(f^n)
+  const std::vector<BodyLoads> first = measure();
+  for (std::size_t b = 0; b < nb; ++b)
+    predicted_[b] = predictBody(bodies_[b], first[b], t, dt);  // (20)
+  table_.upload(predicted_);
+  placeSurface();  // u*, F(f^n)
+  fluid_.predictorStage();
+
+  fluid_.evaluateRates();  // F(f*)
+  const std::vector<BodyLoads> second = measure();
+  for (std::size_t b = 0; b < nb; ++b)
+    corrected_[b] = correctBody(bodies_[b], predicted_[b], second[b], t, dt);  // (21)-(23)
+  fluid_.correctorStage();
+
+  for (std::size_t b = 0; b < nb; ++b) {
+    bodies_[b].state = corrected_[b].state;
+    loads_[b] = second[b];
+    accelerations_[b] = bodyAcceleration(bodies_[b], bodies_[b].state, loads_[b], t + dt);
+  }
+  table_.upload(bodies_, accelerations_);
+  placeSurface();  // x^{n+1}, n^{n+1}, u^{n+1}
+
+  fluid_.shiftParticles();
+  fluid_.markStage("solids: guard");
+  {
+    const auto c = fluid_.store().cview();
+    const auto v = fluid_.fields();
+    const Real clearance = static_cast<Real>(fluid_.settings().delta0 / 4);
+    bodyGuardInterventions_ +=
+        solidSurfaceGuard<Real>(fluid_.exec(), fluid_.neighbours(),
+                                SolidSurfaceGuardInputs<Real>{c.kind, c.normal, c.area, clearance}, v.position,
+                                v.velocity, guardScratch_.view(), ws_);
+  }
+  fluid_.guardBoxFaces();
+  fluid_.finishStep();
+}
+
+template <class Real> void CoupledSolver<Real>::measureLoads(double t)
+{
+  fluid_.sortParticles();
+  table_.upload(bodies_, accelerations_);
+  placeSurface();
+  fluid_.buildNeighbours();
+  fluid_.evaluateRates();
+  loads_ = measure();
+  for (std::size_t b = 0; b < bodies_.size(); ++b)
+    accelerations_[b] = bodyAcceleration(bodies_[b], bodies_[b].state, loads_[b], t);
+  fluid_.finishStep();
+}
+
+template <class Real> sph::FluidSolverDiagnostics CoupledSolver<Real>::diagnostics()
+{
+  sph::FluidSolverDiagnostics d = fluid_.diagnostics();
+  d.guardInterventions += bodyGuardInterventions_;
+  return d;
+}
+
+template <class Real> std::vector<BodyRecord> CoupledSolver<Real>::records() const
+{
+  std::vector<BodyRecord> r;
+  r.reserve(bodies_.size());
+  for (std::size_t b = 0; b < bodies_.size(); ++b)
+    r.push_back(BodyRecord{bodies_[b], loads_[b], projectedArea_[b], characteristicLength_[b]});
+  return r;
+}
+
+template class CoupledSolver<float>;
+template class CoupledSolver<double>;
+
+}  // namespace gcsph::solids

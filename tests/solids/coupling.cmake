@@ -1,0 +1,8 @@
+# Tests of the coupled step (libraries/solids coupling.cmake): buoyancy on a fixed sphere,
+# a neutrally buoyant free sphere at rest, a sinking sphere with a bitwise restart, the
+# guard at the bodies, set-up errors; the CUDA case compares with the CPU and skips
+# without a device. CoupledSolver runs its kernels in the libraries; this source launches
+# none itself.
+gcsph_add_test(solidsCoupledSolverTest
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/CoupledSolverTest.cpp
+  DEPENDS gcsph::solids gcsph::sph gcsph::geometry gcsph::particles gcsph::parallel gcsph::core)
