@@ -8,6 +8,7 @@
 #include "solids/SolidSurfaceKinematics.hpp"
 #include "solids/SurfaceTraction.hpp"
 
+#include <limits>
 #include <string>
 
 namespace gcsph::solids {
@@ -164,6 +165,28 @@ template <class Real> void CoupledSolver<Real>::measureLoads(double t)
   for (std::size_t b = 0; b < bodies_.size(); ++b)
     accelerations_[b] = bodyAcceleration(bodies_[b], bodies_[b].state, loads_[b], t);
   fluid_.finishStep();
+}
+
+template <class Real> std::optional<sph::FluidSolverInstability> CoupledSolver<Real>::checkStability()
+{
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    const RigidBodyState& s = bodies_[b].state;
+    const bool finite = s.position.allFinite() && s.orientation.coeffs().allFinite() && s.velocity.allFinite() &&
+                        s.angularVelocity.allFinite();
+    const double speed = s.velocity.norm();
+    if (finite && !(speed > fluid_.settings().cs))
+      continue;
+    sph::FluidSolverInstability r;
+    r.kind = "body";
+    r.particle = static_cast<Index>(b);
+    r.reason = finite ? "speed" : "NaN";
+    r.value = finite ? speed : std::numeric_limits<double>::quiet_NaN();
+    r.x = s.position.x();
+    r.y = s.position.y();
+    r.z = s.position.z();
+    return r;
+  }
+  return fluid_.checkStability();
 }
 
 template <class Real> sph::FluidSolverDiagnostics CoupledSolver<Real>::diagnostics()

@@ -90,7 +90,10 @@ public:
   // particles' p and rho are set by (25)/(27)).
   void measureLoads(double t);
 
-  std::optional<sph::FluidSolverInstability> checkStability() { return fluid_.checkStability(); }
+  // The fluid's instability stop (FluidSolver::checkStability), after the bodies': a body
+  // whose state holds a NaN (reason "NaN") or whose speed exceeds cs ("speed"), kind "body",
+  // particle = its bodyId, x y z its position.
+  std::optional<sph::FluidSolverInstability> checkStability();
   // The fluid's diagnostics; guardInterventions counts the box faces' and the bodies'.
   sph::FluidSolverDiagnostics diagnostics();
   long long bodyGuardInterventions() const { return bodyGuardInterventions_; }

@@ -20,11 +20,13 @@
 #include "solids/CoupledSolver.hpp"
 #include "solids/SolidSurfaceGuard.hpp"
 #include "sph/NeighbourSearch.hpp"
+#include "sph/Shifting.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -199,6 +201,105 @@ TEST(CoupledSolver, BadSetUpsAreErrors)
   particles::ParticleStore<double> bad(c.store, parallel::Backend::cpu);
   bad.view().bodyId[bad.size() - 1] = 3;
   EXPECT_THROW(Solver(exec, c.settings, bad, c.bodies, o.gravity, 0.0), core::Error) << "bodyId of no body";
+}
+
+TEST(CoupledSolver, ABodyFasterThanSoundOrNaNStopsTheRun)
+{
+  test::SphereInBox o;
+  const test::CoupledCase c = test::buildSphereInBox(o);
+  std::vector<solids::BodyRecord> fast = c.bodies;
+  fast[0].body.state.velocity = Vector3d(0, -1.5 * o.cs, 0);
+  Solver solver(parallel::Exec::cpu(), c.settings, c.store, fast, o.gravity, 0.0);
+  const auto bad = solver.checkStability();
+  ASSERT_TRUE(bad.has_value());
+  EXPECT_EQ(bad->kind, "body");
+  EXPECT_EQ(bad->reason, "speed");
+  EXPECT_EQ(bad->particle, 0);
+  EXPECT_DOUBLE_EQ(bad->value, 1.5 * o.cs);
+  EXPECT_DOUBLE_EQ(bad->y, o.centre.y());
+  std::vector<solids::BodyRecord> nan = c.bodies;
+  nan[0].body.state.angularVelocity.x() = std::numeric_limits<double>::quiet_NaN();
+  nan[0].body.motion = solids::BodyMotion::fixed;  // a free body checks its state on construction
+  Solver still(parallel::Exec::cpu(), c.settings, c.store, nan, o.gravity, 0.0);
+  const auto worse = still.checkStability();
+  ASSERT_TRUE(worse.has_value());
+  EXPECT_EQ(worse->reason, "NaN");
+}
+
+TEST(Shifting, NeverPushesFluidTowardsASolidSurface)
+{
+  // A plate of solidSurface particles in z = 0 (normal +z), fluid at z = 0.5 (the fill's gap)
+  // and a fluid particle 0.1 above one of them: its 1/r^2 weight in (17) pushes that one
+  // down, into the plate, unless the component into the boundary is limited (Shifting.hpp).
+  const double d0 = 1.0;
+  std::vector<Vec3d> x;
+  std::vector<particles::ParticleKind> kind;
+  for (int i = 0; i < 7; ++i)
+    for (int j = 0; j < 7; ++j) {
+      x.push_back({double(i), double(j), 0.0});
+      kind.push_back(particles::ParticleKind::solidSurface);
+      for (int k = 0; k < 3; ++k) {
+        x.push_back({double(i), double(j), 0.5 + k});
+        kind.push_back(particles::ParticleKind::fluid);
+      }
+    }
+  x.push_back({3.0, 3.0, 0.6});
+  kind.push_back(particles::ParticleKind::fluid);
+  const Index n = static_cast<Index>(x.size());
+  particles::ParticleStore<double> store(parallel::Backend::cpu, n);
+  auto v = store.view();
+  for (Index i = 0; i < n; ++i) {
+    v.position[i] = x[std::size_t(i)];
+    v.kind[i] = kind[std::size_t(i)];
+    v.normal[i] = kind[std::size_t(i)] == particles::ParticleKind::fluid ? Vec3d{} : Vec3d{0, 0, 1};
+    v.mass[i] = double(i);
+  }
+  sph::PeriodicBox<double> box;
+  box.lower = Vec3d{-4, -4, -4};
+  box.length = Vec3d{14, 14, 12};
+  const auto exec = parallel::Exec::cpu();
+  sph::NeighbourSearch<double> search(exec, box, 3 * d0);
+  {
+    const auto perm = search.sort(store.position().cview());
+    parallel::DeviceArray<Index> p(exec.backend, n);
+    parallel::copyBytes(exec.backend, p.data(), exec.backend, perm.data(), p.bytes());
+    store.reorder(exec, p);
+  }
+  search.buildCsr(store.position().cview());
+  const auto c = store.cview();
+  const auto nv = search.csr(c.position);
+  parallel::DeviceArray<Vec3d> shift(exec.backend, n);
+  for (const bool mirror : {true, false}) {
+    SCOPED_TRACE(mirror ? "keepOff delta0/2 (the solver's, boundaries mirror)" : "keepOff infinite (boundaries particles)");
+    sph::ShiftingInputs<double> in{c.kind, c.normal, 3 * d0, d0, 0.01, mirror ? d0 / 2 : INFINITY, mirror, box};
+    in.mirrorBoxFaces = false;  // no box face near the plate: the plate alone bounds the fluid
+    parallel::parallelFor(exec, n,
+                          sph::ShiftingDisplacement<double, sph::CsrNeighbourView<double>>{
+                              nv, in, shift.view(), search.cellWalk(c.position)});
+    int checked = 0;
+    for (Index i = 0; i < n; ++i) {
+      if (c.kind[i] != particles::ParticleKind::fluid || c.position[i].z != 0.5)
+        continue;
+      // Each fluid particle of the first layer ends at least keepOff (delta0/2) from the
+      // plate, or where it was when it is there already: no downward shift.
+      EXPECT_GE(shift.view()[i].z, 0.0) << "particle at (" << c.position[i].x << " " << c.position[i].y << ")";
+      ++checked;
+    }
+    EXPECT_EQ(checked, 49);
+  }
+  // The control: with no boundary counted as near (nearDistance 0) the particle under the
+  // close one is pushed down, towards the plate: the check above sees what it guards.
+  sph::ShiftingInputs<double> off{c.kind, c.normal, 3 * d0, 0.0, 0.01, d0 / 2, false, box};
+  parallel::parallelFor(exec, n,
+                        sph::ShiftingDisplacement<double, sph::CsrNeighbourView<double>>{nv, off, shift.view(),
+                                                                                        search.cellWalk(c.position)});
+  int found = 0;
+  for (Index i = 0; i < n; ++i)
+    if (c.kind[i] == particles::ParticleKind::fluid && c.position[i] == (Vec3d{3, 3, 0.5})) {
+      EXPECT_LT(shift.view()[i].z, 0.0);
+      ++found;
+    }
+  EXPECT_EQ(found, 1);
 }
 
 TEST(SolidSurfaceGuard, PutsFluidBackAtTheClearanceAndStopsItsMotionIntoTheBody)

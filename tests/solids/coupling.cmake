@@ -1,8 +1,9 @@
 # Tests of the coupled step (libraries/solids coupling.cmake): buoyancy on a fixed sphere,
 # a neutrally buoyant free sphere at rest, a sinking sphere with a bitwise restart, the
-# guard at the bodies, set-up errors; the CUDA case compares with the CPU and skips
-# without a device. CoupledSolver runs its kernels in the libraries; this source launches
-# none itself.
+# instability stop of a body, shifting next to a solid surface, the guard at the bodies,
+# set-up errors; the CUDA case compares with the CPU and skips without a device.
+# CoupledSolver runs its kernels in the libraries; this source launches one on the CPU
+# only (the shifting check), so it needs no nvcc.
 gcsph_add_test(solidsCoupledSolverTest
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/CoupledSolverTest.cpp
   DEPENDS gcsph::solids gcsph::sph gcsph::geometry gcsph::particles gcsph::parallel gcsph::core)

@@ -180,8 +180,12 @@ public:
       const double t = start_.value + static_cast<double>(step) * dt;
       if (const auto bad = checkStability()) {
         std::ostringstream os;
-        os << "the simulation went unstable at step " << step << ", time " << num(t, 10) << ": " << bad->kind
-           << " particle " << bad->particle << " at (" << bad->x << " " << bad->y << " " << bad->z << ") has ";
+        os << "the simulation went unstable at step " << step << ", time " << num(t, 10) << ": ";
+        if (bad->kind == "body")
+          os << "body '" << coupled_->bodies()[static_cast<std::size_t>(bad->particle)].name << "'";
+        else
+          os << bad->kind << " particle " << bad->particle;
+        os << " at (" << bad->x << " " << bad->y << " " << bad->z << ") has ";
         if (bad->reason == "cavitation")
           os << "p = " << bad->value << " Pa from the boundary condition (25)/(27), at or below the tensile "
              << "limit -rho0 cs^2/gamma = " << fluid().equationOfState().tensileLimit()
