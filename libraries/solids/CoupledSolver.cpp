@@ -33,7 +33,7 @@ std::vector<Index> countSurfaceParticles(const particles::ParticleStore<Real>& s
   bool any = false;
   for (std::size_t i = 0; i < kind.size(); ++i)
     if (kind[i] == ParticleKind::solidSurface) {
-      ++count[static_cast<std::size_t>(id[i])];  // ids checked by checkBodyIds
+      ++count[static_cast<std::size_t>(id[i])]; // ids checked by checkBodyIds
       any = true;
     }
   if (any && !store.hasBodyFrame())
@@ -47,7 +47,7 @@ std::vector<Index> countSurfaceParticles(const particles::ParticleStore<Real>& s
   return count;
 }
 
-}  // namespace
+} // namespace
 
 template <class Real>
 CoupledSolver<Real>::CoupledSolver(const parallel::Exec& exec, const sph::FluidSolverSettings& settings,
@@ -89,8 +89,15 @@ template <class Real> std::vector<BodyLoads> CoupledSolver<Real>::measure()
 {
   fluid_.markStage("solids: loads (31)-(32), (28)");
   const auto c = fluid_.store().cview();
-  const SurfaceTractionInputs<Real> in{c.kind,           c.bodyId, c.position, c.normal, c.area, c.p, c.rho,
-                                       fluid_.velocityGradient(), static_cast<Real>(fluid_.settings().nu)};
+  const SurfaceTractionInputs<Real> in{c.kind,
+                                       c.bodyId,
+                                       c.position,
+                                       c.normal,
+                                       c.area,
+                                       c.p,
+                                       c.rho,
+                                       fluid_.velocityGradient(),
+                                       static_cast<Real>(fluid_.settings().nu)};
   std::vector<BodyLoads> loads = hydrodynamic_(fluid_.exec(), c.n, in, bodies_, fluid_.box());
   for (std::size_t b = 0; b < bodies_.size(); ++b)
     loads[b].gravityForce = weightAndBuoyancy(bodies_[b], buoyancyDensity_, gravity_);
@@ -102,10 +109,9 @@ template <class Real> void CoupledSolver<Real>::placeSurface()
   fluid_.markStage("solids: surface kinematics (33)");
   const auto c = fluid_.store().cview();
   const auto v = fluid_.fields();
-  solidSurfaceKinematics<Real>(fluid_.exec(), c.n, table_.view(),
-                               SolidSurfaceInputs<Real>{c.kind, c.bodyId, c.bodyPosition, c.bodyNormal},
-                               SolidSurfaceOutputs<Real>{v.position, v.normal, v.velocity, fluid_.wallAcceleration()},
-                               fluid_.box());
+  solidSurfaceKinematics<Real>(
+      fluid_.exec(), c.n, table_.view(), SolidSurfaceInputs<Real>{c.kind, c.bodyId, c.bodyPosition, c.bodyNormal},
+      SolidSurfaceOutputs<Real>{v.position, v.normal, v.velocity, fluid_.wallAcceleration()}, fluid_.box());
 }
 
 template <class Real> void CoupledSolver<Real>::step(double t)
@@ -114,21 +120,21 @@ template <class Real> void CoupledSolver<Real>::step(double t)
   const std::size_t nb = bodies_.size();
   fluid_.sortParticles();
   table_.upload(bodies_, accelerations_);
-  placeSurface();  // x^n, n^n, u^n and the last acceleration, in the sorted order
+  placeSurface(); // x^n, n^n, u^n and the last acceleration, in the sorted order
   fluid_.buildNeighbours();
 
-  fluid_.evaluateRates();  // F(f^n)
+  fluid_.evaluateRates(); // F(f^n)
   const std::vector<BodyLoads> first = measure();
   for (std::size_t b = 0; b < nb; ++b)
-    predicted_[b] = predictBody(bodies_[b], first[b], t, dt);  // (20)
+    predicted_[b] = predictBody(bodies_[b], first[b], t, dt); // (20)
   table_.upload(predicted_);
-  placeSurface();  // u*, F(f^n)
+  placeSurface(); // u*, F(f^n)
   fluid_.predictorStage();
 
-  fluid_.evaluateRates();  // F(f*)
+  fluid_.evaluateRates(); // F(f*)
   const std::vector<BodyLoads> second = measure();
   for (std::size_t b = 0; b < nb; ++b)
-    corrected_[b] = correctBody(bodies_[b], predicted_[b], second[b], t, dt);  // (21)-(23)
+    corrected_[b] = correctBody(bodies_[b], predicted_[b], second[b], t, dt); // (21)-(23)
   fluid_.correctorStage();
 
   for (std::size_t b = 0; b < nb; ++b) {
@@ -137,7 +143,7 @@ template <class Real> void CoupledSolver<Real>::step(double t)
     accelerations_[b] = bodyAcceleration(bodies_[b], bodies_[b].state, loads_[b], t + dt);
   }
   table_.upload(bodies_, accelerations_);
-  placeSurface();  // x^{n+1}, n^{n+1}, u^{n+1}
+  placeSurface(); // x^{n+1}, n^{n+1}, u^{n+1}
 
   fluid_.shiftParticles();
   fluid_.markStage("solids: guard");
@@ -145,10 +151,9 @@ template <class Real> void CoupledSolver<Real>::step(double t)
     const auto c = fluid_.store().cview();
     const auto v = fluid_.fields();
     const Real clearance = static_cast<Real>(fluid_.settings().delta0 / 4);
-    bodyGuardInterventions_ +=
-        solidSurfaceGuard<Real>(fluid_.exec(), fluid_.neighbours(),
-                                SolidSurfaceGuardInputs<Real>{c.kind, c.normal, c.area, clearance}, v.position,
-                                v.velocity, guardScratch_.view(), ws_);
+    bodyGuardInterventions_ += solidSurfaceGuard<Real>(
+        fluid_.exec(), fluid_.neighbours(), SolidSurfaceGuardInputs<Real>{c.kind, c.normal, c.area, clearance},
+        v.position, v.velocity, guardScratch_.view(), ws_);
   }
   fluid_.guardBoxFaces();
   fluid_.finishStep();
@@ -208,4 +213,4 @@ template <class Real> std::vector<BodyRecord> CoupledSolver<Real>::records() con
 template class CoupledSolver<float>;
 template class CoupledSolver<double>;
 
-}  // namespace gcsph::solids
+} // namespace gcsph::solids

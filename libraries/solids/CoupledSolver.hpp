@@ -120,7 +120,7 @@ public:
 
 private:
   std::vector<BodyLoads> measure();
-  void placeSurface();  // solidSurfaceKinematics from table_
+  void placeSurface(); // solidSurfaceKinematics from table_
 
   sph::FluidSolver<Real> fluid_;
   std::vector<RigidBody> bodies_;
@@ -141,4 +141,4 @@ private:
 extern template class CoupledSolver<float>;
 extern template class CoupledSolver<double>;
 
-}  // namespace gcsph::solids
+} // namespace gcsph::solids

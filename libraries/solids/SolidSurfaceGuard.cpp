@@ -23,7 +23,7 @@ struct CountFlags {
   GCSPH_HD Index operator()(Index i) const { return flag[i]; }
 };
 
-}  // namespace
+} // namespace
 
 template <class Real>
 Index solidSurfaceGuard(const parallel::Exec& exec, const sph::CsrNeighbourView<Real>& nv,
@@ -54,4 +54,4 @@ template Index solidSurfaceGuard<double>(const parallel::Exec&, const sph::CsrNe
                                          parallel::Span<Vec3<double>>, parallel::Span<std::int32_t>,
                                          parallel::Workspace&);
 
-}  // namespace gcsph::solids
+} // namespace gcsph::solids

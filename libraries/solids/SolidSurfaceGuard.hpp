@@ -45,8 +45,8 @@ namespace gcsph::solids {
 
 template <class Real> struct SolidSurfaceGuardInputs {
   parallel::Span<const particles::ParticleKind> kind{};
-  parallel::Span<const Vec3<Real>> normal{};  // unit, out of the body, of the surface particles
-  parallel::Span<const Real> area{};          // dS of the surface particles
+  parallel::Span<const Vec3<Real>> normal{}; // unit, out of the body, of the surface particles
+  parallel::Span<const Real> area{};         // dS of the surface particles
   Real clearance = Real(0);
 };
 
@@ -123,4 +123,4 @@ extern template Index solidSurfaceGuard<double>(const parallel::Exec&, const sph
                                                 parallel::Span<Vec3<double>>, parallel::Span<std::int32_t>,
                                                 parallel::Workspace&);
 
-}  // namespace gcsph::solids
+} // namespace gcsph::solids

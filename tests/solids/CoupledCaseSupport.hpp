@@ -26,14 +26,14 @@ namespace gcsph::test {
 
 struct SphereInBox {
   double delta0 = 1e-3;
-  int cells = 10;            // the cube's edge in delta0
+  int cells = 10; // the cube's edge in delta0
   double radius = 3e-3;
   Eigen::Vector3d centre{5e-3, 5e-3, 5e-3};
-  double density = 1000;     // of the sphere
+  double density = 1000; // of the sphere
   solids::BodyMotion motion = solids::BodyMotion::free;
-  Eigen::Vector3d gravity{0, -9.81, 0};  // on the solid (constant/solidsDict)
-  bool gravityOnFluid = false;           // constant/g applyToFluid
-  bool hydrostatic = false;              // p = rho0 g.(x - x_top), rho from the inverse of (4)
+  Eigen::Vector3d gravity{0, -9.81, 0}; // on the solid (constant/solidsDict)
+  bool gravityOnFluid = false;          // constant/g applyToFluid
+  bool hydrostatic = false;             // p = rho0 g.(x - x_top), rho from the inverse of (4)
   double rho0 = 1000, nu = 1e-4, cs = 4;
 };
 
@@ -91,8 +91,7 @@ inline CoupledCase buildSphereInBox(const SphereInBox& o)
   const geometry::FluidLattice lattice =
       geometry::fillFluidRegions(domain, {geometry::BoxRegion{"all", domain.min, domain.max, {}}}, o.delta0);
   const solids::PlacedBody placed(shape, Eigen::Vector3d::Zero(), r.body.state);
-  const solids::FluidCarving carving =
-      solids::carveFluid(lattice.position, {placed}, solids::fluidGap(o.delta0));
+  const solids::FluidCarving carving = solids::carveFluid(lattice.position, {placed}, solids::fluidGap(o.delta0));
   const geometry::BoundaryLayer walls = geometry::boundaryLayer(domain, o.delta0);
   const geometry::SurfaceSamples surface = shape->sampleSurface(o.delta0);
 
@@ -123,9 +122,9 @@ inline CoupledCase buildSphereInBox(const SphereInBox& o)
       add(lattice.position[i], particles::ParticleKind::fluid, Vec3d{}, 0.0, -1);
   for (std::size_t i = 0; i < walls.position.size(); ++i)
     add(walls.position[i], particles::ParticleKind::wall, walls.normal[i], walls.area[i], -1);
-  for (std::size_t i = 0; i < surface.size(); ++i) {  // x = x_b + X, n = N (identity orientation)
-    add(vec3(o.centre) + surface.position[i], particles::ParticleKind::solidSurface, surface.normal[i],
-        surface.area[i], 0);
+  for (std::size_t i = 0; i < surface.size(); ++i) { // x = x_b + X, n = N (identity orientation)
+    add(vec3(o.centre) + surface.position[i], particles::ParticleKind::solidSurface, surface.normal[i], surface.area[i],
+        0);
     v.bodyPosition[k - 1] = surface.position[i];
     v.bodyNormal[k - 1] = surface.normal[i];
   }
@@ -144,4 +143,4 @@ inline CoupledCase buildSphereInBox(const SphereInBox& o)
   return c;
 }
 
-}  // namespace gcsph::test
+} // namespace gcsph::test

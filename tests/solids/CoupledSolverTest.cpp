@@ -13,11 +13,12 @@
 //   delta0/4 and removes its normal velocity into the body relative to the surface;
 // - bad set-ups are errors; CPU and CUDA agree on a short coupled run (skips without a
 //   device).
+#include "solids/CoupledSolver.hpp"
+
 #include "CoupledCaseSupport.hpp"
 #include "common/Backends.hpp"
 #include "core/Error.hpp"
 #include "parallel/DeviceMemory.hpp"
-#include "solids/CoupledSolver.hpp"
 #include "solids/SolidSurfaceGuard.hpp"
 #include "sph/NeighbourSearch.hpp"
 #include "sph/Shifting.hpp"
@@ -26,8 +27,8 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <limits>
 #include <gtest/gtest.h>
+#include <limits>
 #include <unistd.h>
 
 using namespace gcsph;
@@ -56,11 +57,11 @@ template <class T> bool sameBytes(const parallel::DeviceArray<T>& a, const paral
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.bytes()) == 0;
 }
 
-}  // namespace
+} // namespace
 
 TEST(CoupledSolver, FixedSphereFeelsTheBuoyancy)
 {
-  for (const double sign : {1.0, -1.0}) {  // g down (-y), then up (+y)
+  for (const double sign : {1.0, -1.0}) { // g down (-y), then up (+y)
     SCOPED_TRACE(::testing::Message() << "g = " << sign * -9.81 << " y");
     test::SphereInBox o;
     o.motion = solids::BodyMotion::fixed;
@@ -84,9 +85,8 @@ TEST(CoupledSolver, FixedSphereFeelsTheBuoyancy)
       ASSERT_FALSE(solver.checkStability().has_value()) << "step " << k + 1;
     }
     const Vector3d f = hydrodynamicForce(solver.loads()[0]);
-    std::printf("fixed sphere, g %+.2f y: after 20 steps |F - B|/|B| = %.3g, max fluid |u| = %.3g m/s\n",
-                -sign * 9.81, (f - archimedes).norm() / archimedes.norm(),
-                maxFluidSpeed(solver.store(), solver.fluidCount()));
+    std::printf("fixed sphere, g %+.2f y: after 20 steps |F - B|/|B| = %.3g, max fluid |u| = %.3g m/s\n", -sign * 9.81,
+                (f - archimedes).norm() / archimedes.norm(), maxFluidSpeed(solver.store(), solver.fluidCount()));
     EXPECT_LT((f - archimedes).norm(), 0.01 * archimedes.norm()) << f.transpose();
     EXPECT_GT(f.dot(-o.gravity), 0.0) << "buoyancy points against g";
     const solids::RigidBodyState& s = solver.bodies()[0].state;
@@ -128,7 +128,7 @@ TEST(CoupledSolver, NeutrallyBuoyantFreeSphereStaysAtRest)
 TEST(CoupledSolver, HeavySphereSinksAndASplitRunEqualsOneRunBitwise)
 {
   test::SphereInBox o;
-  o.density = 2 * o.rho0;  // gravity on the solid only: (28) with rho_f = rho0
+  o.density = 2 * o.rho0; // gravity on the solid only: (28) with rho_f = rho0
   const test::CoupledCase c = test::buildSphereInBox(o);
   const double dt = c.settings.dt;
   Solver one(parallel::Exec::cpu(), c.settings, c.store, c.bodies, o.gravity, 0.0);
@@ -219,7 +219,7 @@ TEST(CoupledSolver, ABodyFasterThanSoundOrNaNStopsTheRun)
   EXPECT_DOUBLE_EQ(bad->y, o.centre.y());
   std::vector<solids::BodyRecord> nan = c.bodies;
   nan[0].body.state.angularVelocity.x() = std::numeric_limits<double>::quiet_NaN();
-  nan[0].body.motion = solids::BodyMotion::fixed;  // a free body checks its state on construction
+  nan[0].body.motion = solids::BodyMotion::fixed; // a free body checks its state on construction
   Solver still(parallel::Exec::cpu(), c.settings, c.store, nan, o.gravity, 0.0);
   const auto worse = still.checkStability();
   ASSERT_TRUE(worse.has_value());
@@ -270,9 +270,10 @@ TEST(Shifting, NeverPushesFluidTowardsASolidSurface)
   const auto nv = search.csr(c.position);
   parallel::DeviceArray<Vec3d> shift(exec.backend, n);
   for (const bool mirror : {true, false}) {
-    SCOPED_TRACE(mirror ? "keepOff delta0/2 (the solver's, boundaries mirror)" : "keepOff infinite (boundaries particles)");
+    SCOPED_TRACE(mirror ? "keepOff delta0/2 (the solver's, boundaries mirror)"
+                        : "keepOff infinite (boundaries particles)");
     sph::ShiftingInputs<double> in{c.kind, c.normal, 3 * d0, d0, 0.01, mirror ? d0 / 2 : INFINITY, mirror, box};
-    in.mirrorBoxFaces = false;  // no box face near the plate: the plate alone bounds the fluid
+    in.mirrorBoxFaces = false; // no box face near the plate: the plate alone bounds the fluid
     parallel::parallelFor(exec, n,
                           sph::ShiftingDisplacement<double, sph::CsrNeighbourView<double>>{
                               nv, in, shift.view(), search.cellWalk(c.position)});
@@ -292,7 +293,7 @@ TEST(Shifting, NeverPushesFluidTowardsASolidSurface)
   sph::ShiftingInputs<double> off{c.kind, c.normal, 3 * d0, 0.0, 0.01, d0 / 2, false, box};
   parallel::parallelFor(exec, n,
                         sph::ShiftingDisplacement<double, sph::CsrNeighbourView<double>>{nv, off, shift.view(),
-                                                                                        search.cellWalk(c.position)});
+                                                                                         search.cellWalk(c.position)});
   int found = 0;
   for (Index i = 0; i < n; ++i)
     if (c.kind[i] == particles::ParticleKind::fluid && c.position[i] == (Vec3d{3, 3, 0.5})) {
@@ -311,13 +312,13 @@ TEST(SolidSurfaceGuard, PutsFluidBackAtTheClearanceAndStopsItsMotionIntoTheBody)
   struct Probe {
     Vec3d x, u;
     bool acts;
-    Vec3d x1, u1;  // expected after the guard
+    Vec3d x1, u1; // expected after the guard
   };
   const std::vector<Probe> probes = {
-      {{2.3, 2.1, 0.1}, {1, 0, -1}, true, {2.3, 2.1, clearance}, {1, 0, -0.5}},    // too close, moving in
-      {{1.6, 2.4, -0.2}, {0, 0, 0.2}, true, {1.6, 2.4, clearance}, {0, 0, 0.2}},   // inside, moving out: kept
-      {{2.0, 2.0, 0.3}, {0, 0, -1}, false, {2.0, 2.0, 0.3}, {0, 0, -1}},          // beyond the clearance
-      {{5.6, 2.0, 0.0}, {0, 0, -1}, false, {5.6, 2.0, 0.0}, {0, 0, -1}},          // beside the plate's edge
+      {{2.3, 2.1, 0.1}, {1, 0, -1}, true, {2.3, 2.1, clearance}, {1, 0, -0.5}},  // too close, moving in
+      {{1.6, 2.4, -0.2}, {0, 0, 0.2}, true, {1.6, 2.4, clearance}, {0, 0, 0.2}}, // inside, moving out: kept
+      {{2.0, 2.0, 0.3}, {0, 0, -1}, false, {2.0, 2.0, 0.3}, {0, 0, -1}},         // beyond the clearance
+      {{5.6, 2.0, 0.0}, {0, 0, -1}, false, {5.6, 2.0, 0.0}, {0, 0, -1}},         // beside the plate's edge
   };
   const Index ns = 25, n = ns + static_cast<Index>(probes.size());
   particles::ParticleStore<double> store(parallel::Backend::cpu, n);

@@ -9,7 +9,8 @@
 
 namespace gcsph::solve {
 
-std::optional<SolidsControl> readSolidsControl(const core::CaseDirectory& caseDir, const std::filesystem::path& startDir)
+std::optional<SolidsControl> readSolidsControl(const core::CaseDirectory& caseDir,
+                                               const std::filesystem::path& startDir)
 {
   const std::filesystem::path dictFile = solids::solidsDictPath(caseDir);
   const std::filesystem::path stateFile = solids::solidsStatePath(startDir);

@@ -20,7 +20,7 @@
 namespace gcsph::solve {
 
 struct SolidsControl {
-  std::vector<solids::BodyRecord> bodies;  // bodyId = index
+  std::vector<solids::BodyRecord> bodies; // bodyId = index
   Eigen::Vector3d gravity = Eigen::Vector3d::Zero();
   std::filesystem::path stateFile;         // <start>/solids
   std::string solidsDictFile;              // constant/solidsDict, as read
@@ -31,6 +31,7 @@ struct SolidsControl {
 // case). Throws core::Error when only one of them exists, and core::FatalIOError naming
 // constant/solidsDict's file and line for an unknown key, a missing or non-finite gravity,
 // or body names other than those of <startDir>/solids; what readSolidsState throws.
-std::optional<SolidsControl> readSolidsControl(const core::CaseDirectory& caseDir, const std::filesystem::path& startDir);
+std::optional<SolidsControl> readSolidsControl(const core::CaseDirectory& caseDir,
+                                               const std::filesystem::path& startDir);
 
 } // namespace gcsph::solve
