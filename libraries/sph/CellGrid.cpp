@@ -39,8 +39,10 @@ CellGrid<Real> CellGrid<Real>::make(const PeriodicBox<Real>& box, Real supportRa
     }
     if (box.periodic[k]) {
       // Two images of one neighbour are L apart: both lie within R of a particle when L < 2R,
-      // and the minimum image would keep only one of them.
-      if (l < 2 * supportRadius) {
+      // and the minimum image would keep only one of them. A relative 1e-6 allows for the
+      // rounding of L = 2R written as lengths (0.3 against 2 x 3 x 0.05): the pairs it lets
+      // through lie in a sliver 1e-6 R wide at the edge of the support, where W ~ 0.
+      if (l < 2 * supportRadius * Real(1 - 1e-6)) {
         std::ostringstream os;
         os << "neighbour search: the periodic length along " << axisName[k] << " (" << l
            << ") is shorter than twice the support radius (2 x " << supportRadius

@@ -92,6 +92,8 @@ TEST(CellGrid, RejectsBadInput)
   const auto twoImages = test::makeBox({0, 0, 0}, {1, 0.15, 1}, false, true, false);
   EXPECT_THROW(CellGrid<double>::make(twoImages, 0.1), core::Error) << "R <= L < 2R: two images within R";
   EXPECT_NO_THROW(CellGrid<double>::make(test::makeBox({0, 0, 0}, {1, 0.2, 1}, false, true, false), 0.1));
+  // L = 2R up to rounding: 0.3 against 2 x (3 x 0.05) = 0.30000000000000004.
+  EXPECT_NO_THROW(CellGrid<double>::make(test::makeBox({0, 0, 0}, {1, 0.3, 1}, false, true, false), 3 * 0.05));
   const auto open = test::makeBox({0, 0, 0}, {1, 1, 1}, false, false, false);
   EXPECT_THROW(CellGrid<double>::make(open, 0.0), core::Error);
   EXPECT_THROW(CellGrid<double>::make(open, -1.0), core::Error);
