@@ -38,6 +38,7 @@
 #include "io/SolidsSeriesWriter.hpp"
 #include "parallel/Backend.hpp"
 #include "particles/CloudIO.hpp"
+#include "particles/ParticleSelection.hpp"
 #include "particles/ParticleStore.hpp"
 #include "solids/CoupledSolver.hpp"
 #include "solids/SolidsState.hpp"
@@ -51,6 +52,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <numeric>
 #include <sstream>
 #include <vector>
 
@@ -71,27 +73,9 @@ template <class Real> using Store = particles::ParticleStore<Real>;
 // Particles [begin, end) of a host store (with its body frame, if it has one).
 template <class Real> Store<Real> slice(const Store<Real>& all, Index begin, Index end)
 {
-  Store<Real> s(parallel::Backend::cpu, end - begin);
-  s.setBodyFrame(all.hasBodyFrame());
-  auto o = s.view();
-  const auto a = all.cview();
-  for (Index i = begin; i < end; ++i) {
-    const Index k = i - begin;
-    o.position[k] = a.position[i];
-    o.velocity[k] = a.velocity[i];
-    o.rho[k] = a.rho[i];
-    o.p[k] = a.p[i];
-    o.mass[k] = a.mass[i];
-    o.kind[k] = a.kind[i];
-    o.normal[k] = a.normal[i];
-    o.area[k] = a.area[i];
-    o.bodyId[k] = a.bodyId[i];
-    if (all.hasBodyFrame()) {
-      o.bodyPosition[k] = a.bodyPosition[i];
-      o.bodyNormal[k] = a.bodyNormal[i];
-    }
-  }
-  return s;
+  std::vector<Index> indices(static_cast<std::size_t>(end - begin));
+  std::iota(indices.begin(), indices.end(), begin);
+  return particles::selectParticles(all, indices);
 }
 
 std::string num(double v, int digits = 6)
