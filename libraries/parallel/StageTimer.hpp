@@ -45,6 +45,18 @@ public:
   // Accumulated time per stage, in order of first appearance (waits for queued work).
   std::vector<Stage> totals();
 
+  // mark(name) now, finish() when the scope ends (early returns and exceptions included).
+  class Scope {
+  public:
+    Scope(StageTimer& timer, const char* name) : timer_(timer) { timer_.mark(name); }
+    ~Scope() { timer_.finish(); }
+    Scope(const Scope&) = delete;
+    Scope& operator=(const Scope&) = delete;
+
+  private:
+    StageTimer& timer_;
+  };
+
 private:
   void record(const char* name);
   void drain();

@@ -23,11 +23,11 @@ struct Gather {
 };
 
 template <class T>
-void gather(const parallel::Exec& exec, const parallel::DeviceArray<Index>& permutation,
-            parallel::DeviceArray<T>& field, parallel::DeviceArray<T>& scratch)
+void gather(const parallel::Exec& exec, parallel::Span<const Index> permutation, parallel::DeviceArray<T>& field,
+            parallel::DeviceArray<T>& scratch)
 {
   scratch.resize(field.size());
-  parallel::parallelFor(exec, field.size(), Gather<T>{scratch.view(), field.cview(), permutation.cview()});
+  parallel::parallelFor(exec, field.size(), Gather<T>{scratch.view(), field.cview(), permutation});
   field.swap(scratch);
   scratch.resize(0);  // keeps the allocation for the next reorder
 }
@@ -106,15 +106,25 @@ void ParticleStore<Real>::assign(const ParticleStore& src)
 template <class Real>
 void ParticleStore<Real>::reorder(const parallel::Exec& exec, const Array<Index>& permutation)
 {
-  if (permutation.size() != n_)
-    throw std::invalid_argument("ParticleStore::reorder: the permutation has " + std::to_string(permutation.size()) +
-                                " entries for " + std::to_string(n_) + " particles");
   if (permutation.space() != space_ || exec.backend != space_)
     throw std::invalid_argument(
         std::string("ParticleStore::reorder: the store lives in ") + std::string(parallel::backendName(space_)) +
         " memory, the permutation in " + std::string(parallel::backendName(permutation.space())) +
         " memory, and the kernel would run on " + std::string(parallel::backendName(exec.backend)) +
         "; all three must match");
+  reorder(exec, permutation.cview());
+}
+
+template <class Real>
+void ParticleStore<Real>::reorder(const parallel::Exec& exec, parallel::Span<const Index> permutation)
+{
+  if (permutation.size() != n_)
+    throw std::invalid_argument("ParticleStore::reorder: the permutation has " + std::to_string(permutation.size()) +
+                                " entries for " + std::to_string(n_) + " particles");
+  if (exec.backend != space_)
+    throw std::invalid_argument(std::string("ParticleStore::reorder: the store lives in ") +
+                                std::string(parallel::backendName(space_)) + " memory and the kernel would run on " +
+                                std::string(parallel::backendName(exec.backend)) + "; they must match");
   detail::gather(exec, permutation, position_, scratchVec_);
   detail::gather(exec, permutation, velocity_, scratchVec_);
   detail::gather(exec, permutation, normal_, scratchVec_);

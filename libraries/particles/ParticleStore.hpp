@@ -108,6 +108,9 @@ public:
   // space; `exec` must run there. Throws std::invalid_argument on a size or space
   // mismatch. Runs as a parallelFor kernel on the back-end of `exec`.
   void reorder(const parallel::Exec& exec, const Array<Index>& permutation);
+  // The same with a permutation in the memory space of `exec` that the store does not own
+  // (NeighbourSearch::sort's result), so that nobody copies it first.
+  void reorder(const parallel::Exec& exec, parallel::Span<const Index> permutation);
 
   View view();
   ConstView view() const;

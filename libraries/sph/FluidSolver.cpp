@@ -272,9 +272,7 @@ template <class Real> void FluidSolver<Real>::step()
 template <class Real> void FluidSolver<Real>::sortParticles()
 {
   timer_.mark("sort by cell");
-  const parallel::Span<const Index> perm = search_.sort(store_.position().cview());
-  parallel::copyBytes(exec_.backend, permutation_.data(), exec_.backend, perm.data(), permutation_.bytes());
-  store_.reorder(exec_, permutation_);
+  store_.reorder(exec_, search_.sort(store_.position().cview()));
 }
 
 template <class Real> void FluidSolver<Real>::buildNeighbours()
@@ -361,11 +359,7 @@ template <class Real> void FluidSolver<Real>::finishStep()
 
 template <class Real> std::optional<FluidSolverInstability> FluidSolver<Real>::checkStability()
 {
-  timer_.mark("stability check");
-  struct Finish {
-    parallel::StageTimer& t;
-    ~Finish() { t.finish(); }
-  } finish{timer_};
+  const parallel::StageTimer::Scope stage(timer_, "stability check");
   const auto c = store_.cview();
   // Boundary particles first: a wall pressure past the tensile limit of (4) gives the wall
   // rho = 0, hence an infinite volume m / rho, and the NaN that follows reaches the fluid
@@ -431,11 +425,7 @@ template <class Real> std::optional<FluidSolverInstability> FluidSolver<Real>::c
 
 template <class Real> FluidSolverDiagnostics FluidSolver<Real>::diagnostics()
 {
-  timer_.mark("diagnostics");
-  struct Finish {
-    parallel::StageTimer& t;
-    ~Finish() { t.finish(); }
-  } finish{timer_};
+  const parallel::StageTimer::Scope stage(timer_, "diagnostics");
   const auto c = store_.cview();
   FluidSolverDiagnostics d;
   d.kineticEnergy = parallel::reduceSum<double>(exec_, nFluid_, KineticEnergy<Real>{c.mass, c.velocity}, ws_);

@@ -13,13 +13,7 @@ set -u
 bin=$1; src=$2
 mesh="$bin/gcsphMeshSolids"; fill="$bin/gcsphFillFluid"; solve="$bin/gcsphSolve"
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
-fails=0
-check() { # description, condition result
-    if [ "$2" -eq 0 ]; then echo "ok   $1"; else echo "FAIL $1"; fails=$((fails+1)); fi
-}
-setKey() { # file key value
-    if grep -q "^$2 " "$1"; then sed -i "s|^$2 .*|$2 $3;|" "$1"; else echo "$2 $3;" >> "$1"; fi
-}
+source "$(dirname "${BASH_SOURCE[0]}")/../common/checks.sh"
 newCase() { # dir
     rm -rf "$1"; cp -r "$src/tests/applications/sphereInBox" "$1"
     "$mesh" -case "$1" -noBanner > "$1/log.mesh" 2>&1 && "$fill" -case "$1" -noBanner > "$1/log.fill" 2>&1 ||

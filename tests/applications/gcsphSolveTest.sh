@@ -9,13 +9,7 @@ set -u
 bin=$1; src=$2
 solve="$bin/gcsphSolve"; fill="$bin/gcsphFillFluid"
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
-fails=0
-check() { # description, condition result
-    if [ "$2" -eq 0 ]; then echo "ok   $1"; else echo "FAIL $1"; fails=$((fails+1)); fi
-}
-setKey() { # file key value
-    if grep -q "^$2 " "$1"; then sed -i "s|^$2 .*|$2 $3;|" "$1"; else echo "$2 $3;" >> "$1"; fi
-}
+source "$(dirname "${BASH_SOURCE[0]}")/../common/checks.sh"
 newCase() { # dir
     rm -rf "$1"; cp -r "$src/tutorials/cavity" "$1"
     sed -i 's/^delta0 .*/delta0      0.05;/' "$1/system/particleDict"

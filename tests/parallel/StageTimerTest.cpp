@@ -7,6 +7,7 @@
 #include "parallel/StageTimer.hpp"
 
 #include <gtest/gtest.h>
+#include <stdexcept>
 
 namespace gcsph::parallel {
 namespace {
@@ -69,6 +70,28 @@ TEST_P(StageTimerTest, KeepsCountingPastThePool)
   EXPECT_EQ(stages[0].count, 5000);
   EXPECT_EQ(stages[1].count, 5000);
   EXPECT_GE(stages[0].seconds, 0.0);
+}
+
+TEST_P(StageTimerTest, ScopeEndsItsStageOnEveryExit)
+{
+  GCSPH_SKIP_IF_UNAVAILABLE(GetParam());
+  const Exec exec{GetParam()};
+  DeviceArray<double> a(exec.backend, exec.onDevice() ? 200000 : 2000);
+  StageTimer timer(exec, true);
+  const auto run = [&](bool fail) {
+    const StageTimer::Scope s(timer, "scoped");
+    work(exec, a, 1);
+    if (fail)
+      throw std::runtime_error("early exit");
+  };
+  run(false);
+  EXPECT_THROW(run(true), std::runtime_error);
+  // An interval is counted once the mark after it exists: without the scope's finish() on
+  // the throw, the second "scoped" would still be open here and count 1.
+  const auto stages = timer.totals();
+  ASSERT_EQ(stages.size(), 1u);
+  EXPECT_EQ(stages[0].name, "scoped");
+  EXPECT_EQ(stages[0].count, 2);
 }
 
 TEST_P(StageTimerTest, DisabledRecordsNothing)

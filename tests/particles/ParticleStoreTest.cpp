@@ -107,10 +107,12 @@ void reorderGathersEveryField(const Exec& exec)
     for (Index i = 0; i < n; ++i) test::expectParticle(host, i, perm[std::size_t(i)]);
   }
 
-  // The inverse permutation restores the original order (scratch reused, nothing lost).
+  // The inverse permutation, given as a span of an array the store does not own (as
+  // NeighbourSearch::sort returns it), restores the original order (scratch reused).
   std::vector<Index> inverse(n);
   for (Index i = 0; i < n; ++i) inverse[std::size_t(perm[std::size_t(i)])] = i;
-  s.reorder(exec, DeviceArray<Index>(exec.backend, inverse));
+  const DeviceArray<Index> inverseArray(exec.backend, inverse);
+  s.reorder(exec, inverseArray.cview());
   const ParticleStore<Real> host(s, Backend::cpu);
   for (Index i = 0; i < n; ++i) test::expectParticle(host, i, i);
 }

@@ -11,10 +11,7 @@ set -u
 bin=$1
 drag="$bin/gcsphDrag"
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
-fails=0
-check() { # description, condition result
-    if [ "$2" -eq 0 ]; then echo "ok   $1"; else echo "FAIL $1"; fails=$((fails+1)); fi
-}
+source "$(dirname "${BASH_SOURCE[0]}")/../common/checks.sh"
 # series FILE BODY T0 T1 [mode]: rows every 0.005 s from T0 to T1; mode "ramp" never
 # reaches a plateau (tau = 1 s), "garbage" writes a wrong speed (as a superseded run would).
 series() {

@@ -7,10 +7,7 @@ set -u
 bin=$1; src=$2
 fill="$bin/gcsphFillFluid"
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
-fails=0
-check() { # description, condition result
-    if [ "$2" -eq 0 ]; then echo "ok   $1"; else echo "FAIL $1"; fails=$((fails+1)); fi
-}
+source "$(dirname "${BASH_SOURCE[0]}")/../common/checks.sh"
 newCase() {
     rm -rf "$work/c"; cp -r "$src/tutorials/cavity" "$work/c"
     sed -i 's/^delta0 .*/delta0      0.05;\nwriteFormat ascii;/' "$work/c/system/particleDict"

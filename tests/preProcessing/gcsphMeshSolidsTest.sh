@@ -11,10 +11,7 @@ bin=$1; src=$2
 mesh="$bin/gcsphMeshSolids"; fill="$bin/gcsphFillFluid"
 here="$src/tests/preProcessing"
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
-fails=0
-check() { # description, condition result
-    if [ "$2" -eq 0 ]; then echo "ok   $1"; else echo "FAIL $1"; fails=$((fails+1)); fi
-}
+source "$(dirname "${BASH_SOURCE[0]}")/../common/checks.sh"
 newCase() { rm -rf "$work/c"; cp -r "$here/sphereInBox" "$work/c"; }
 # The entries of an ascii field file, one a line, parentheses of vectors removed.
 entries() { awk '/^\/\/ \* \*/{h=1; next} h&&/^\($/{on=1; next} on&&/^\)$/{exit} on{gsub(/[()]/,""); print}' "$1"; }

@@ -16,10 +16,7 @@ set -u
 bin=$(cd "$1" && pwd); src=$(cd "$2" && pwd)
 export GCSPH_ROOT=$src PATH="$bin:$PATH"
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
-fails=0
-check() { # description, condition result
-    if [ "$2" -eq 0 ]; then echo "ok   $1"; else echo "FAIL $1"; fails=$((fails+1)); fi
-}
+source "$(dirname "${BASH_SOURCE[0]}")/../common/checks.sh"
 entries() { awk '/^\/\/ \* \*/{h=1; next} h&&/^\($/{on=1; next} on&&/^\)$/{exit} on{gsub(/[()]/,""); print}' "$1"; }
 count() { entries "$1" | wc -l; }
 newCase() { rm -rf "$work/c"; cp -r "$src/tutorials/settlingCylinder" "$work/c"; (cd "$work/c" && ./Allclean); }

@@ -259,12 +259,7 @@ TEST(Shifting, NeverPushesFluidTowardsASolidSurface)
   box.length = Vec3d{14, 14, 12};
   const auto exec = parallel::Exec::cpu();
   sph::NeighbourSearch<double> search(exec, box, 3 * d0);
-  {
-    const auto perm = search.sort(store.position().cview());
-    parallel::DeviceArray<Index> p(exec.backend, n);
-    parallel::copyBytes(exec.backend, p.data(), exec.backend, perm.data(), p.bytes());
-    store.reorder(exec, p);
-  }
+    store.reorder(exec, search.sort(store.position().cview()));
   search.buildCsr(store.position().cview());
   const auto c = store.cview();
   const auto nv = search.csr(c.position);
@@ -340,12 +335,7 @@ TEST(SolidSurfaceGuard, PutsFluidBackAtTheClearanceAndStopsItsMotionIntoTheBody)
   box.length = Vec3d{14, 14, 8};
   const auto exec = parallel::Exec::cpu();
   sph::NeighbourSearch<double> search(exec, box, 3 * d0);
-  {
-    const auto perm = search.sort(store.position().cview());
-    parallel::DeviceArray<Index> p(exec.backend, n);
-    parallel::copyBytes(exec.backend, p.data(), exec.backend, perm.data(), p.bytes());
-    store.reorder(exec, p);
-  }
+    store.reorder(exec, search.sort(store.position().cview()));
   search.buildCsr(store.position().cview());
   const auto nv = search.csr(store.position().cview());
   parallel::DeviceArray<std::int32_t> scratch(exec.backend, n);

@@ -98,13 +98,7 @@ struct PreparedParticles {
         search(std::make_unique<sph::NeighbourSearch<double>>(parallel::Exec::cpu(), box, 3 * delta0)), kernel(delta0)
   {
     const parallel::Exec exec = parallel::Exec::cpu();
-    const Index n = store.size();
-    {
-      const auto perm = search->sort(store.position().cview());
-      parallel::DeviceArray<Index> p(exec.backend, n);
-      parallel::copyBytes(exec.backend, p.data(), exec.backend, perm.data(), p.bytes());
-      store.reorder(exec, p);
-    }
+    store.reorder(exec, search->sort(store.position().cview()));
     search->buildCsr(store.position().cview());
     nv = search->csr(store.position().cview());
     updateVolumes();
