@@ -7,18 +7,25 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 cmake --preset cuda-device > /dev/null
-cmake --build --preset cuda-device -j "${GCSPH_JOBS:-2}"
+# Only what runs there: the executables with device code and the applications of the device
+# scripts (a whole build of the preset takes twice as long on a 2-core machine).
+targets=(gcsphSolve gcsphFillFluid gcsphDictionary gcsphCheckParticles gcsphMeshSolids deviceBandwidth
+         gcsphCloudIOTest gcsphNeighbourSearchTests gcsphParticleStoreTest parallelSumByKeyTest
+         parallelTests solidsCoupledSolverTest solidsCouplingKernelsTest sphFluidStepTest
+         sphOperatorsTest sphSolverTest ${GCSPH_DEVICE_EXTRA_TARGETS:-})
+cmake --build --preset cuda-device -j "${GCSPH_JOBS:-2}" --target "${targets[@]}"
 rm -rf .device-carry && mkdir -p .device-carry/bin .device-carry/lib
 build=build/cuda-device
-# Only the executables with device code (a .nv_fatbin section): the host-only tests run in CI,
-# and the carry must stay under the device tool's 64 MiB. Post-processing runs here, not there.
-for f in $(find "$build/tests" -type f -executable \( -name '*Test' -o -name '*Tests' -o -name '*Benchmark' -o -name 'deviceBandwidth' \)); do
-    case "$(readelf -S "$f")" in *nv_fatbin*) cp "$f" .device-carry/bin/ ;; esac
-done
-# gcsphMeshSolids: the cases with bodies of tests/stability (the settling cylinder, the
-# adversarial body scenes) are pre-processed there.
-for app in gcsphSolve gcsphFillFluid gcsphDictionary gcsphCheckParticles gcsphMeshSolids; do
-    cp "$build/bin/$app" .device-carry/bin/
+# The built targets: the tests with device code (a .nv_fatbin section; the host-only tests run
+# in CI, and the carry must stay under the device tool's 64 MiB) and the applications
+# (gcsphMeshSolids: the cases with bodies of tests/stability are pre-processed there).
+for t in "${targets[@]}"; do
+    f=$(find "$build/bin" "$build/tests" -type f -executable -name "$t" | head -n 1)
+    [ -n "$f" ] || { echo "prepareDeviceCarry: target $t built no executable" >&2; exit 1; }
+    case "$f" in
+        "$build/bin/"*) cp "$f" .device-carry/bin/ ;;
+        *) case "$(readelf -S "$f")" in *nv_fatbin*) cp "$f" .device-carry/bin/ ;; esac ;;
+    esac
 done
 strip .device-carry/bin/*
 cp "$(g++ -print-file-name=libgomp.so.1)" .device-carry/lib/
