@@ -26,7 +26,9 @@
 # Usage: tests/benchmarks/solverBenchmark.sh BIN_DIR
 # Environment: STEPS (100), SIZES (fluid particles, "1e5 1e6 4e6"), PRECISIONS ("float
 # double"), SUPPORTS ("3 2.4"), OUT (logs; default a temporary folder), CHECK (1: run step 2),
-# BACKEND (cuda; cpu runs the same table on the host, e.g. to try the script out).
+# BACKEND (cuda; cpu runs the same table on the host, e.g. to try the script out),
+# VELOCITY_DERIVATIVES (sphSchemes velocityDerivatives: ownPass | correctionPass; default
+# the tutorial's).
 set -uo pipefail
 [ $# -ge 1 ] || { sed -n 2,28p "$0"; exit 2; }
 bin=$(cd "$1" && pwd)
@@ -62,6 +64,7 @@ for size in ${SIZES:-1e5 1e6 4e6}; do
             set_ system/controlDict precision "$precision"
             set_ system/controlDict backend "$backend"
             set_ system/controlDict writeVTK no
+            [ -z "${VELOCITY_DERIVATIVES:-}" ] || set_ system/sphSchemes velocityDerivatives "$VELOCITY_DERIVATIVES"
             # (24) with courantFactor 0.1, cs 10, expected max speed 1: dt = 0.1 delta0 / 11.
             set_ system/controlDict endTime "$(awk -v d="$delta0" -v s="$steps" 'BEGIN { printf "%.12g", s * 0.1 * d / 11 }')"
             set_ system/controlDict writeInterval 1000
@@ -83,7 +86,7 @@ for size in ${SIZES:-1e5 1e6 4e6}; do
     done
 done
 rm -rf "$work"
-echo "== cavity, full scheme, $steps steps (device time over all stages of gcsphSolve -profile)"
+echo "== cavity, full scheme, $steps steps (device time over all stages of gcsphSolve -profile), velocityDerivatives ${VELOCITY_DERIVATIVES:-as the tutorial}"
 echo "| particles (fluid + boundary) | precision | support [delta0] | ms per step | particle-steps/s | device bytes per particle | floor bytes per particle-step | floor ms per step | fraction of the floor |"
 echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
 printf '%s\n' "${rows[@]}"
