@@ -8,6 +8,7 @@
 #include "solids/SolidSurfaceKinematics.hpp"
 #include "solids/SurfaceTraction.hpp"
 
+#include <cmath>
 #include <limits>
 #include <string>
 
@@ -53,12 +54,39 @@ std::vector<Index> countSurfaceParticles(const particles::ParticleStore<Real>& s
   return count;
 }
 
+// The DEM scene must describe the bodies of the records, in order; it takes their mass
+// properties and prescribed tables (the time folder's are what the run continues from).
+void takeBodies(DemScene& scene, const std::vector<RigidBody>& bodies)
+{
+  const auto fail = [](const std::string& what) {
+    throw core::Error("coupled solver: the contact scene's bodies are not the time folder's (" + what +
+                      "): constant/solidsDict changed after gcsphMeshSolids; run gcsphMeshSolids -overwrite and "
+                      "gcsphFillFluid -overwrite again");
+  };
+  if (scene.bodies.size() != bodies.size())
+    fail(std::to_string(scene.bodies.size()) + " bodies for " + std::to_string(bodies.size()));
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    DemBody& d = scene.bodies[b];
+    const RigidBody& r = bodies[b];
+    if (d.name != r.name)
+      fail("body " + std::to_string(b) + " is '" + d.name + "' there and '" + r.name + "' here");
+    if (d.motion != r.motion)
+      fail("body '" + r.name + "' moves " + motionName(d.motion) + " there and " + motionName(r.motion) + " here");
+    if (r.motion == BodyMotion::free && std::abs(d.mass - r.mass) > 1e-9 * r.mass)
+      fail("body '" + r.name + "' has mass " + std::to_string(d.mass) + " kg there and " + std::to_string(r.mass) +
+           " kg here");
+    d.mass = r.mass;
+    d.inertiaBody = r.inertiaBody;
+    d.prescribed = r.prescribed;
+  }
+}
+
 } // namespace
 
 template <class Real>
 CoupledSolver<Real>::CoupledSolver(const parallel::Exec& exec, const sph::FluidSolverSettings& settings,
                                    const Store& particles, const std::vector<BodyRecord>& bodies,
-                                   const Eigen::Vector3d& gravity, double time)
+                                   const Eigen::Vector3d& gravity, double time, std::optional<DemScene> contact)
     : fluid_(exec, settings, particles), gravity_(gravity), table_(exec.backend), hydrodynamic_(exec.backend),
       guardScratch_(exec.backend, particles.size()), ws_(exec.backend)
 {
@@ -89,6 +117,43 @@ CoupledSolver<Real>::CoupledSolver(const parallel::Exec& exec, const sph::FluidS
   }
   predicted_.resize(bodies_.size());
   corrected_.resize(bodies_.size());
+  if (contact) {
+    takeBodies(*contact, bodies_);
+    contact->gravity.setZero(); // (28) comes with the held loads
+    dem_.emplace(std::move(*contact));
+    std::vector<RigidBodyState> states;
+    for (const RigidBody& b : bodies_)
+      states.push_back(b.state);
+    demState_ = dem_->start(std::move(states), time);
+    held_.resize(bodies_.size());
+  }
+}
+
+template <class Real> const DemStepper& CoupledSolver<Real>::contactStepper() const
+{
+  if (!dem_)
+    throw core::Error("coupled solver: the case has no contact (no contact block in constant/solidsDict)");
+  return *dem_;
+}
+
+template <class Real> const DemState& CoupledSolver<Real>::contactState() const
+{
+  contactStepper();
+  return demState_;
+}
+
+template <class Real> void CoupledSolver<Real>::addContact(DemState& state, std::vector<BodyLoads>& loads, double dt)
+{
+  fluid_.markStage("solids: contact (DEM sub-steps)");
+  for (std::size_t b = 0; b < loads.size(); ++b) {
+    held_[b].force = loads[b].pressureForce + loads[b].viscousForce + loads[b].gravityForce;
+    held_[b].moment = loads[b].pressureMoment + loads[b].viscousMoment;
+  }
+  const std::vector<DemLoad> mean = dem_->advance(state, dt, held_);
+  for (std::size_t b = 0; b < loads.size(); ++b) {
+    loads[b].contactForce = mean[b].force;
+    loads[b].contactMoment = mean[b].moment;
+  }
 }
 
 template <class Real> std::vector<BodyLoads> CoupledSolver<Real>::measure()
@@ -130,7 +195,11 @@ template <class Real> void CoupledSolver<Real>::step(double t)
   fluid_.buildNeighbours();
 
   fluid_.evaluateRates(); // F(f^n)
-  const std::vector<BodyLoads> first = measure();
+  std::vector<BodyLoads> first = measure();
+  if (dem_) {
+    DemState trial = demState_; // stage 1 from f^n; dropped after it
+    addContact(trial, first, dt);
+  }
   for (std::size_t b = 0; b < nb; ++b)
     predicted_[b] = predictBody(bodies_[b], first[b], t, dt); // (20)
   table_.upload(predicted_);
@@ -138,13 +207,20 @@ template <class Real> void CoupledSolver<Real>::step(double t)
   fluid_.predictorStage();
 
   fluid_.evaluateRates(); // F(f*)
-  const std::vector<BodyLoads> second = measure();
+  std::vector<BodyLoads> second = measure();
+  if (dem_)
+    addContact(demState_, second, dt);
   for (std::size_t b = 0; b < nb; ++b)
     corrected_[b] = correctBody(bodies_[b], predicted_[b], second[b], t, dt); // (21)-(23)
   fluid_.correctorStage();
 
   for (std::size_t b = 0; b < nb; ++b) {
     bodies_[b].state = corrected_[b].state;
+    if (dem_ && bodies_[b].motion == BodyMotion::free &&
+        (second[b].contactForce != Eigen::Vector3d::Zero() || second[b].contactMoment != Eigen::Vector3d::Zero())) {
+      bodies_[b].state.position = demState_.bodies[b].position; // the sub-steps' path (see the header)
+      bodies_[b].state.orientation = demState_.bodies[b].orientation;
+    }
     loads_[b] = second[b];
     // A body whose state is no longer finite (the fluid around it blew up: its loads were
     // NaN) keeps it, with NaN accelerations, so that checkStability stops the run with the
@@ -154,6 +230,11 @@ template <class Real> void CoupledSolver<Real>::step(double t)
                             ? bodyAcceleration(bodies_[b], bodies_[b].state, loads_[b], t + dt)
                             : BodyAcceleration{Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()),
                                                Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN())};
+  }
+  if (dem_) {
+    for (std::size_t b = 0; b < nb; ++b)
+      demState_.bodies[b] = bodies_[b].state;
+    demState_.time = t + dt;
   }
   table_.upload(bodies_, accelerations_);
   placeSurface(); // x^{n+1}, n^{n+1}, u^{n+1}

@@ -59,6 +59,25 @@
 // be (SymmetryPlaneFaces.hpp: it gets no particles) and what the placement checks refuse
 // (BodyPlacementChecks.hpp: no flat face closer than delta0 to a parallel domain face).
 //
+// Contact (issue 6; ARCHITECTURE.md "DEM contact"): with a DemScene (demScene of the case,
+// built by the caller) the bodies touch each other and the box's walls. Each fluid stage
+// holds its loads L (the hydrodynamic (31)-(32) plus (28)) over the DEM sub-steps of the
+// step (DemStepper.hpp: about 20 per contact time, one when dt is shorter than that):
+//   stage 1: a copy of the step's DemState (f^n) advances by dt under L^n; its mean contact
+//            force and moment (the impulse over dt) are F_c, M_c of (34)-(35) in predictBody;
+//   stage 2: the step's DemState advances by dt under L*; its means go into correctBody and
+//            are the step's contact loads (<time>/solids, the series' contact columns); the
+//            tangential springs thus advance once per step;
+//   end:     a body that touched anything in stage 2 takes its position and orientation
+//            from the DemState (the sub-steps resolved the collision's path, which the
+//            step's trapezoid (23) cannot), its velocities from (22) as every body; the
+//            DemState then takes the bodies' states, so both agree for the next step.
+// A body that touched nothing in the step moves exactly as without contact, so a scene
+// whose bodies stay apart runs bit for bit as one without the contact block. The scene's
+// gravity is zero here: weight and buoyancy come with the held loads as (28). What a
+// restart loses: the tangential springs and the last two contact evaluations are not in
+// <time>/solids, so a run restarted while bodies touch starts their springs at zero.
+//
 // The initial loads are those of the records (<time>/solids: zero at time 0, as
 // gcsphMeshSolids writes them, which is what a fluid at rest with p = 0 exerts), with (28)
 // recomputed; measureLoads() replaces them by the loads of the current fluid state (a test
@@ -69,6 +88,7 @@
 #include "parallel/Workspace.hpp"
 #include "particles/ParticleStore.hpp"
 #include "solids/BodyKinematicsTable.hpp"
+#include "solids/DemStepper.hpp"
 #include "solids/HydrodynamicLoads.hpp"
 #include "solids/RigidBody.hpp"
 #include "solids/RigidBodyMotion.hpp"
@@ -95,9 +115,12 @@ public:
   // (checkBodyIds), a body without surface particles, surface particles without body-frame
   // fields, gFluid other than zero or `gravity`, a free body without positive mass or with
   // an inertia that is not symmetric positive definite (bodyAcceleration), and what
-  // sph::FluidSolver throws.
+  // sph::FluidSolver throws. `contact`: the bodies' DEM scene (demScene), or none for no
+  // contact; its bodies must be `bodies` (names, motion and mass in order; core::Error
+  // otherwise) and its gravity is replaced by zero (see above).
   CoupledSolver(const parallel::Exec& exec, const sph::FluidSolverSettings& settings, const Store& particles,
-                const std::vector<BodyRecord>& bodies, const Eigen::Vector3d& gravity, double time);
+                const std::vector<BodyRecord>& bodies, const Eigen::Vector3d& gravity, double time,
+                std::optional<DemScene> contact = std::nullopt);
 
   // One step from time t to t + dt (see above). Throws what FluidSolver::step and the body
   // motion throw.
@@ -131,6 +154,11 @@ public:
   // rho_f of (28): rho0, or 0 where the fluid carries gravity itself.
   double buoyancyDensity() const { return buoyancyDensity_; }
   const Eigen::Vector3d& gravity() const { return gravity_; }
+  // Contact: whether there is a scene, and its stepper and state at the current time (the
+  // contacts of the step's last sub-step: the contact log's rows, contactLogRows).
+  bool hasContact() const { return dem_.has_value(); }
+  const DemStepper& contactStepper() const;
+  const DemState& contactState() const;
 
   const sph::FluidSolver<Real>& fluid() const { return fluid_; }
   const Store& store() const { return fluid_.store(); }
@@ -140,6 +168,9 @@ public:
 
 private:
   std::vector<BodyLoads> measure();
+  // Advances `state` by dt under the loads' hydrodynamic and (28) parts and puts the mean
+  // contact force and moment into them.
+  void addContact(DemState& state, std::vector<BodyLoads>& loads, double dt);
   void placeSurface(); // solidSurfaceKinematics from table_
 
   sph::FluidSolver<Real> fluid_;
@@ -156,6 +187,9 @@ private:
   parallel::DeviceArray<std::int32_t> guardScratch_;
   parallel::Workspace ws_;
   long long bodyGuardInterventions_ = 0;
+  std::optional<DemStepper> dem_;
+  DemState demState_;
+  std::vector<DemLoad> held_;
 };
 
 extern template class CoupledSolver<float>;

@@ -7,3 +7,8 @@
 gcsph_add_test(solidsCoupledSolverTest
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/CoupledSolverTest.cpp
   DEPENDS gcsph::solids gcsph::sph gcsph::geometry gcsph::particles gcsph::parallel gcsph::core)
+# Contact in the coupled step: a heavy sphere comes to rest on the floor, a sphere that
+# touches nothing runs bit for bit as without contact, a scene of other bodies is an error.
+gcsph_add_test(solidsCoupledContactTest
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/CoupledContactTest.cpp
+  DEPENDS gcsph::solids gcsph::sph gcsph::geometry gcsph::particles gcsph::parallel gcsph::core)

@@ -10,7 +10,8 @@
 namespace gcsph::solve {
 
 std::optional<SolidsControl> readSolidsControl(const core::CaseDirectory& caseDir,
-                                               const std::filesystem::path& startDir)
+                                               const std::filesystem::path& startDir,
+                                               const geometry::BoxDomain& domain)
 {
   const std::filesystem::path dictFile = solids::solidsDictPath(caseDir);
   const std::filesystem::path stateFile = solids::solidsStatePath(startDir);
@@ -30,7 +31,7 @@ std::optional<SolidsControl> readSolidsControl(const core::CaseDirectory& caseDi
   c.bodies = solids::readSolidsState(stateFile);
   const core::Dictionary d = core::Dictionary::read(dictFile);
   c.solidsDictFile = d.fileName();
-  d.checkKeys({"gravity", "bodies"});
+  d.checkKeys({"gravity", "bodies", "contact"});
   const std::array<double, 3> g = d.get<std::array<double, 3>>("gravity");
   c.gravity = Eigen::Vector3d(g[0], g[1], g[2]);
   if (!c.gravity.allFinite())
@@ -50,6 +51,11 @@ std::optional<SolidsControl> readSolidsControl(const core::CaseDirectory& caseDi
                                  "-overwrite and gcsphFillFluid -overwrite again",
                              "bodies");
   c.settings = d.settingsUsed();
+  if (d.findEntry("contact")) {
+    const solids::SolidsDict full = solids::readSolidsDict(d, caseDir.root());
+    c.contact = solids::demScene(full, domain);
+    c.settings = full.settings;
+  }
   return c;
 }
 

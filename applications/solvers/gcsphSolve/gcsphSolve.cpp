@@ -12,7 +12,11 @@
 // time folder (written and renamed with it), and one row per body into
 // postProcessing/solids/<startTime>/<body>.dat (io::SolidsSeriesWriter; a first row at the
 // start time), and the write's log line names each body's hydrodynamic force (31) and
-// velocity. Without `solids` the run is the fluid's alone, unchanged.
+// velocity. With a `contact` block in constant/solidsDict the bodies touch each other and
+// the walls (DEM sub-steps inside the step, CoupledSolver.hpp), and every write appends the
+// contacts of that time to postProcessing/contacts/<startTime>/contacts.dat
+// (io::ContactLogWriter: time, pair, features, overlap, forces, point, normal).
+// Without `solids` the run is the fluid's alone, unchanged.
 //
 // Stops:
 //   endTime reached                  -> last time written, exit 0
@@ -25,7 +29,8 @@
 // split in two gives the same files, bit for bit, as one run (FluidSolver keeps its state
 // in the store only, in the order the clouds are written; binary output is exact, ascii
 // output is exact to the digits FieldIO writes); with bodies too (<time>/solids holds their
-// state and last loads in round-trip digits, CoupledSolver.hpp says why that suffices).
+// state and last loads in round-trip digits, CoupledSolver.hpp says why that suffices),
+// except while bodies touch (the tangential springs are not written; CoupledSolver.hpp).
 #include "SolidsControl.hpp"
 #include "SolveControl.hpp"
 #include "core/Banner.hpp"
@@ -35,12 +40,14 @@
 #include "core/Log.hpp"
 #include "core/TimeFolderWriter.hpp"
 #include "core/TimeName.hpp"
+#include "io/ContactLogWriter.hpp"
 #include "io/SolidsSeriesWriter.hpp"
 #include "parallel/Backend.hpp"
 #include "parallel/DeviceMemory.hpp"
 #include "particles/CloudIO.hpp"
 #include "particles/ParticleSelection.hpp"
 #include "particles/ParticleStore.hpp"
+#include "solids/ContactLogRows.hpp"
 #include "solids/CoupledSolver.hpp"
 #include "solids/SolidsState.hpp"
 #include "sph/FluidSolver.hpp"
@@ -125,7 +132,7 @@ public:
     memoryBeforeSolver_ = parallel::memoryInUse(exec.backend);
     if (bodies)
       coupled_ = std::make_unique<solids::CoupledSolver<Real>>(exec, control.fluid, particles, bodies->bodies,
-                                                               bodies->gravity, start.value);
+                                                               bodies->gravity, start.value, bodies->contact);
     else
       fluidOnly_ = std::make_unique<sph::FluidSolver<Real>>(exec, control.fluid, particles);
     const std::filesystem::path dir = caseDir.root() / "postProcessing" / "diagnostics" / start.name;
@@ -269,6 +276,22 @@ private:
       series_.back().writeRow(seriesRow(start_.value, records[b]));
     }
     log_.info("Bodies' time series in " + series_.front().path().parent_path().string());
+    if (coupled_->hasContact()) {
+      const solids::DemStepper& dem = coupled_->contactStepper();
+      const double h = dem.substep();
+      const double dt = control_.fluid.dt;
+      log_.info("Contact (DEM): " + std::to_string(dem.scene().walls.size()) + " walls; " +
+                (std::isfinite(h) ? "sub-step at most " + num(h) + " s, " +
+                                        std::to_string(static_cast<long>(std::ceil(dt / h - 1e-9))) +
+                                        " per fluid stage"
+                                  : std::string("nothing can touch")));
+      for (std::size_t b = 0; b < dem.scene().bodies.size(); ++b)
+        log_.info("  body '" + dem.scene().bodies[b].name + "': contact shape " +
+                  dem.scene().bodies[b].shape->describe());
+      contactLog_.emplace(caseDir_.root(), start_.name);
+      contactLog_->writeRows(solids::contactLogRows(dem.scene(), coupled_->contactState()));
+      log_.info("Contact log in " + contactLog_->path().string());
+    }
   }
 
   // The -profile table: per stage the time, the time per step and the share of the steps'
@@ -331,6 +354,8 @@ private:
     writer.commit();
     for (std::size_t b = 0; b < bodies.size(); ++b)
       series_[b].writeRow(seriesRow(t, bodies[b]));
+    if (contactLog_)
+      contactLog_->writeRows(solids::contactLogRows(coupled_->contactStepper().scene(), coupled_->contactState()));
     const sph::FluidSolverDiagnostics d = diagnostics();
     std::ofstream out(diagnosticsFile_, std::ios::app);
     out << name << ' ' << num(d.kineticEnergy, 10) << ' ' << num(d.maxSpeed, 10) << ' ' << num(d.minDensityRatio, 10)
@@ -364,6 +389,7 @@ private:
   std::unique_ptr<sph::FluidSolver<Real>> fluidOnly_;     // a case without bodies
   std::unique_ptr<solids::CoupledSolver<Real>> coupled_;  // a case with bodies
   std::vector<io::SolidsSeriesWriter> series_;            // per body, with bodies
+  std::optional<io::ContactLogWriter> contactLog_;        // with contact
   std::filesystem::path diagnosticsFile_;
   std::size_t memoryBeforeSolver_ = 0;    // parallel::memoryInUse before the solver was built
   std::size_t memoryAfterFirstStep_ = 0;  // ... and after its first step (-profile)
@@ -413,7 +439,7 @@ int run(int argc, char* argv[])
   log.settings("Settings of system/particleDict", dicts.particleDict.settingsUsed());
   if (dicts.g)
     log.settings("Settings of constant/g", dicts.g->settingsUsed());
-  const std::optional<solve::SolidsControl> bodies = solve::readSolidsControl(caseDir, caseDir.timePath(start.name));
+  const std::optional<solve::SolidsControl> bodies = solve::readSolidsControl(caseDir, caseDir.timePath(start.name), control.domain);
   if (bodies)
     log.settings("Settings of constant/solidsDict", bodies->settings);
   log.info(std::string("deltaT ") + (control.autoDeltaT ? "auto, (24): " : "") + num(control.fluid.dt, 10) +
