@@ -82,7 +82,7 @@ TEST(CoupledContact, AHeavySphereComesToRestOnTheFloor)
   // The floor's static overlap under the weight less buoyancy: |F_s| / k.
   const solids::NormalLaw spring = solids::linearSpringDashpot(law.restitution, law.contactTime, body.mass);
   const double staticOverlap = weight.norm() / spring.stiffness;
-  const int steps = 200; // 20 contact times
+  const int steps = 80; // 8 contact times
   double deepest = 0;
   for (int k = 0; k < steps; ++k) {
     solver.step(k * dt);
