@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# gcsphSolve with contact (issue 6), through gcsphMeshSolids, gcsphFillFluid and gcsphSolve,
+# on tests/applications/touchingPrisms (two 12-sided prisms, vertex on vertex, in fluid at
+# rest; periodic z): 20 coupled steps run stably (sph/WallPressure.hpp: without the Shepard
+# form at the surface particles that see fluid only beside them the pair diverged at step
+# 2), the log names the contact set-up, postProcessing/contacts/0/contacts.dat has its
+# header and rows at the writes' times for the pair, the series' contact force columns are
+# equal and opposite on the two bodies; bad contact input (a pair of a material no body
+# has, a key misspelt) is an error naming constant/solidsDict and the line.
+# Usage: gcsphSolveContactTest.sh <bin dir> <source dir>
+set -u
+bin=$1; src=$2
+mesh="$bin/gcsphMeshSolids"; fill="$bin/gcsphFillFluid"; solve="$bin/gcsphSolve"; dict="$bin/gcsphDictionary"
+work=${KEEP:-$(mktemp -d)}; [ -n "${KEEP:-}" ] || trap 'rm -rf "$work"' EXIT
+source "$(dirname "${BASH_SOURCE[0]}")/../common/checks.sh"
+c=$work/case
+cp -r "$src/tests/applications/touchingPrisms" "$c"
+"$mesh" -case "$c" -noBanner > "$c/log.mesh" 2>&1 && "$fill" -case "$c" -noBanner > "$c/log.fill" 2>&1 ||
+    { echo "pre-processing failed"; cat "$c/log.mesh" "$c/log.fill"; exit 1; }
+"$solve" -case "$c" -noBanner > "$c/log" 2>&1; check "20 coupled steps with the prisms touching run stably" $?
+grep -q "^Contact (DEM): 4 walls; sub-step at most 5e-05 s, 1 per fluid stage" "$c/log"; check "contact set-up logged" $?
+grep -q "body 'trailing': contact shape 1 convex part(s)" "$c/log"; check "contact shapes logged" $?
+log=$c/postProcessing/contacts/0/contacts.dat
+head -1 "$log" | grep -q "^# gcsph contacts 1"; check "contact log header" $?
+awk '!/^#/ && $2 == "leading" && $3 == "trailing" { t[$1 + 0] = 1 } END { exit !((0.0005 in t) && (0.001 in t)) }' "$log"
+check "the pair's contact rows at the write times 0.0005 and 0.001" $?
+# The contact force columns (Fcx Fcy Fcz) of the last rows: equal and opposite.
+lead=$c/postProcessing/solids/0/leading.dat; trail=$c/postProcessing/solids/0/trailing.dat
+fc() { awk '/^#/ { split($0, h, " "); for (i = 2; i in h; ++i) if (h[i] == "Fcy") k = i - 1; next } { v = $k } END { print v }' "$1"; }
+awk -v a="$(fc "$lead")" -v b="$(fc "$trail")" 'BEGIN { d = a + b; if (d < 0) d = -d; exit !(b > 0 && a < 0 && d <= 1e-12 * b) }'
+check "contact forces on the pair equal and opposite (Fcy $(fc "$lead"), $(fc "$trail"))" $?
+# Bad input: nothing is run, the message names the file and line.
+cp -r "$c" "$work/bad"; rm -rf "$work/bad"/0.0*
+sed -i 's/^        friction    0.1;/        friction    0.1;\n    }\n    pairs\n    {\n        glassOnWall { materials (glass wall); restitution 0.2; }/' "$work/bad/constant/solidsDict"
+"$solve" -case "$work/bad" -noBanner > "$work/bad/log" 2>&1; [ $? -ne 0 ] && grep -q "solidsDict:[0-9]*" "$work/bad/log" &&
+    grep -q "glass" "$work/bad/log"; check "a pair of a material no body has is an error naming the file and line" $?
+cp "$c/constant/solidsDict" "$work/bad/constant/solidsDict"
+sed -i 's/restitution 0.5;/restitutoin 0.5;/' "$work/bad/constant/solidsDict"
+"$solve" -case "$work/bad" -noBanner > "$work/bad/log" 2>&1; [ $? -ne 0 ] && grep -q "solidsDict.*:[0-9]" "$work/bad/log" &&
+    grep -q "restitutoin" "$work/bad/log"; check "a misspelt contact key is an error naming the file and line" $?
+[ $fails -eq 0 ] || { tail -n 5 "$c/log"; echo "$fails check(s) failed"; exit 1; }
+echo "all checks passed"
