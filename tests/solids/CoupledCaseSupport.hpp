@@ -53,14 +53,21 @@ inline Vec3d vec3(const Eigen::Vector3d& v)
   return Vec3d{v.x(), v.y(), v.z()};
 }
 
-inline CoupledCase buildSphereInBox(const SphereInBox& o)
+// The closed cube [0, length]^3: every face noSlip.
+inline geometry::BoxDomain closedBox(double length)
 {
-  const double length = o.cells * o.delta0;
   geometry::BoxDomain domain;
   domain.min = Vec3d{0, 0, 0};
   domain.max = Vec3d{length, length, length};
   for (auto& f : domain.faces)
     f.type = geometry::FaceCondition::noSlip;
+  return domain;
+}
+
+inline CoupledCase buildSphereInBox(const SphereInBox& o)
+{
+  const double length = o.cells * o.delta0;
+  const geometry::BoxDomain domain = closedBox(length);
 
   CoupledCase c;
   sph::FluidSolverSettings& s = c.settings;

@@ -27,23 +27,13 @@ namespace {
 
 using Solver = solids::CoupledSolver<double>;
 
-geometry::BoxDomain closedBox(double length)
-{
-  geometry::BoxDomain d;
-  d.min = Vec3d{0, 0, 0};
-  d.max = Vec3d{length, length, length};
-  for (auto& f : d.faces)
-    f.type = geometry::FaceCondition::noSlip;
-  return d;
-}
-
 // The DEM scene of the case's one sphere: the walls of the closed box, the law `p`.
 solids::DemScene sphereScene(const test::SphereInBox& o, const test::CoupledCase& c,
                              const solids::ContactParameters& p)
 {
   solids::DemScene scene;
   scene.contact = solids::ContactSettings::uniform(p);
-  scene.walls = solids::contactWalls(closedBox(o.cells * o.delta0));
+  scene.walls = solids::contactWalls(test::closedBox(o.cells * o.delta0));
   solids::DemBody b;
   b.name = c.bodies[0].body.name;
   b.motion = c.bodies[0].body.motion;
