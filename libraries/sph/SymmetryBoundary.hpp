@@ -9,6 +9,21 @@
 // (FluidSideCorrection.hpp says why); results go to separate arrays. Where the
 // denominator is degenerate (no fluid along the normal) the particle keeps its values and
 // is flagged, as in WallPressure.hpp.
+//
+// Symmetry particles a body covers (NUMERICS.md and the paper are silent): a body whose
+// end lies on the plane (tutorials/settlingCylinder's prism, tutorials/dkt's) covers layer
+// particles, which then see fluid only at the edge of their support, beside the body. (27)
+// there divides by a denominator that is a cancellation of a few distant terms: measured
+// between two such prisms touching, a particle under a prism's end with one fluid
+// particle entering its support (sum_j V_j W_ij = 0.003) had den / scale = 0.001, just
+// above the degenerate limit, and p = -388 Pa, and the run stopped at step 19 (the
+// tensile limit). Such particles, with den below symmetryMinDenominatorRatio of its scale
+// or the fluid's share of the support below symmetryMinFluidFill, take the Shepard means
+// p_i = sum_j V_j W_ij p_j / sum_j V_j W_ij and u_i likewise with its normal component
+// removed (their current values where no fluid is in reach), and are flagged. The pair then
+// ran its 200 steps (tests/applications/gcsphSolveContactTest.sh, symmetry case). Effect on
+// tutorials/settlingCylinder -quick (16 covered particles switch): U_y(1 ms) +0.052 %,
+// C_D over 0.5-1 ms -0.23 % (3128.6 -> 3121.3); a plane with fluid in front is untouched.
 #include "parallel/Exec.hpp"
 #include "parallel/Span.hpp"
 #include "parallel/Vec3.hpp"
@@ -37,6 +52,12 @@ template <class Real> struct SymmetryBoundaryOutput {
   parallel::Span<std::int32_t> fellBack{}; // 1 where the denominator or B fell back, else 0
 };
 
+// Below either a symmetry particle takes the Shepard means (see the header): (27)'s
+// denominator relative to its scale (about 1 on a plane with fluid in front), and the
+// fluid's share of its support, sum_j V_j W_ij (0.3 to 0.5 with fluid in front).
+template <class Real> inline constexpr Real symmetryMinDenominatorRatio = Real(0.05);
+template <class Real> inline constexpr Real symmetryMinFluidFill = Real(0.01);
+
 template <class Real, SphKernel K> struct SymmetryBoundaryEvaluator {
   using RealType = Real;
   // The sums of (27) over the fluid neighbours, beside the fluid-side B's moments (which
@@ -46,6 +67,9 @@ template <class Real, SphKernel K> struct SymmetryBoundaryEvaluator {
     Vec3<Real> sP; // sum_j V_j p_j grad W_ij
     Mat3<Real> sU; // sum_j V_j grad W_ij (x) u_j
     Real scale;    // sum_j V_j |grad W_ij|
+    Real w;        // sum_j V_j W_ij: the Shepard fallback (see the header)
+    Real pw;       // sum_j V_j W_ij p_j
+    Vec3<Real> uw; // sum_j V_j W_ij u_j
   };
 
   K kernel;
@@ -63,6 +87,10 @@ template <class Real, SphKernel K> struct SymmetryBoundaryEvaluator {
     s.sP += in.p[j] * g;
     s.sU.addOuter(g, in.u[j]);
     s.scale -= vj * dw;
+    const Real vw = vj * kernel.w(r);
+    s.w += vw;
+    s.pw += vw * in.p[j];
+    s.uw += vw * in.u[j];
   }
   // p_i and u_i by (27) from the sums and the fluid-side moments (or the fallback).
   GCSPH_HD void finishSums(Index i, const Sums& s, const FluidSideMoments<Real>& side) const
@@ -71,9 +99,15 @@ template <class Real, SphKernel K> struct SymmetryBoundaryEvaluator {
     const GradientCorrectionResult<Real> b = side.correction(in.minEigenRatioB);
     const Vec3<Real> bn = b.b * n;
     const Real den = dot(bn, s.sV);
-    if (!(den > wallPressureMinDenominatorRatio<Real> * s.scale)) {
-      out.p[i] = in.p[i];
-      out.u[i] = in.u[i];
+    if (!(den > symmetryMinDenominatorRatio<Real> * s.scale) || s.w < symmetryMinFluidFill<Real>) {
+      if (s.w > Real(0)) { // the Shepard means (see the header)
+        out.p[i] = s.pw / s.w;
+        const Vec3<Real> u = (Real(1) / s.w) * s.uw;
+        out.u[i] = u - dot(u, n) * n;
+      } else {
+        out.p[i] = in.p[i];
+        out.u[i] = in.u[i];
+      }
       out.fellBack[i] = 1;
       return;
     }

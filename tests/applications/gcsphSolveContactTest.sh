@@ -5,7 +5,8 @@
 # form at the surface particles that see fluid only beside them the pair diverged at step
 # 2), the log names the contact set-up, postProcessing/contacts/0/contacts.dat has its
 # header and rows at the writes' times for the pair, the series' contact force columns are
-# equal and opposite on the two bodies; bad contact input (a pair of a material no body
+# equal and opposite on the two bodies; the same pair spanning a slab between symmetry planes
+# runs stably too; bad contact input (a pair of a material no body
 # has, a key misspelt) is an error naming constant/solidsDict and the line.
 # Usage: gcsphSolveContactTest.sh <bin dir> <source dir>
 set -u
@@ -29,6 +30,25 @@ lead=$c/postProcessing/solids/0/leading.dat; trail=$c/postProcessing/solids/0/tr
 fc() { awk '/^#/ { split($0, h, " "); for (i = 2; i in h; ++i) if (h[i] == "Fcy") k = i - 1; next } { v = $k } END { print v }' "$1"; }
 awk -v a="$(fc "$lead")" -v b="$(fc "$trail")" 'BEGIN { d = a + b; if (d < 0) d = -d; exit !(b > 0 && a < 0 && d <= 1e-12 * b) }'
 check "contact forces on the pair equal and opposite (Fcy $(fc "$lead"), $(fc "$trail"))" $?
+# The same pair spanning a slab between symmetry planes (the paper's DKT set-up: the ends on
+# the planes, unsampled): 30 steps run (sph/SymmetryBoundary.hpp: without the Shepard means
+# at the layer particles under the prisms' ends the run stopped at step 19).
+s=$work/symmetry
+cp -r "$src/tests/applications/touchingPrisms" "$s"
+sed -i 's/^zMin { type periodic; }/zMin { type symmetry; }/; s/^zMax { type periodic; }/zMax { type symmetry; }/' "$s/constant/boundaryConditions"
+"$dict" "$s/system/particleDict" -entry domain/max -set "(8e-3 16e-3 2e-3)" > /dev/null
+"$dict" "$s/system/particleDict" -entry fluidRegions/channel/max -set "(8e-3 16e-3 2e-3)" > /dev/null
+"$dict" "$s/system/controlDict" -entry endTime -set 1.5e-3 > /dev/null
+"$dict" "$s/system/controlDict" -entry writeInterval -set 30 > /dev/null
+"$dict" "$s/constant/solidsDict" -entry bodies/trailing/velocity -set "(0 0 0)" > /dev/null
+for b in leading:4e-3:8e-3 trailing:3.99e-3:10e-3; do
+    IFS=: read -r name x y <<< "$b"
+    "$dict" "$s/constant/solidsDict" -entry "bodies/$name/position" -set "($x $y 1e-3)" > /dev/null
+done
+"$mesh" -case "$s" -noBanner > "$s/log.mesh" 2>&1 && "$fill" -case "$s" -noBanner > "$s/log.fill" 2>&1 ||
+    { echo "pre-processing of the symmetry case failed"; cat "$s/log.mesh" "$s/log.fill"; exit 1; }
+"$solve" -case "$s" -noBanner > "$s/log" 2>&1; check "30 steps of the pair spanning a symmetry slab run stably" $?
+
 # Bad input: nothing is run, the message names the file and line.
 cp -r "$c" "$work/bad"; rm -rf "$work/bad"/0.0*
 sed -i 's/^        friction    0.1;/        friction    0.1;\n    }\n    pairs\n    {\n        glassOnWall { materials (glass wall); restitution 0.2; }/' "$work/bad/constant/solidsDict"
