@@ -54,33 +54,6 @@ std::vector<Index> countSurfaceParticles(const particles::ParticleStore<Real>& s
   return count;
 }
 
-// The DEM scene must describe the bodies of the records, in order; it takes their mass
-// properties and prescribed tables (the time folder's are what the run continues from).
-void takeBodies(DemScene& scene, const std::vector<RigidBody>& bodies)
-{
-  const auto fail = [](const std::string& what) {
-    throw core::Error("coupled solver: the contact scene's bodies are not the time folder's (" + what +
-                      "): constant/solidsDict changed after gcsphMeshSolids; run gcsphMeshSolids -overwrite and "
-                      "gcsphFillFluid -overwrite again");
-  };
-  if (scene.bodies.size() != bodies.size())
-    fail(std::to_string(scene.bodies.size()) + " bodies for " + std::to_string(bodies.size()));
-  for (std::size_t b = 0; b < bodies.size(); ++b) {
-    DemBody& d = scene.bodies[b];
-    const RigidBody& r = bodies[b];
-    if (d.name != r.name)
-      fail("body " + std::to_string(b) + " is '" + d.name + "' there and '" + r.name + "' here");
-    if (d.motion != r.motion)
-      fail("body '" + r.name + "' moves " + motionName(d.motion) + " there and " + motionName(r.motion) + " here");
-    if (r.motion == BodyMotion::free && std::abs(d.mass - r.mass) > 1e-9 * r.mass)
-      fail("body '" + r.name + "' has mass " + std::to_string(d.mass) + " kg there and " + std::to_string(r.mass) +
-           " kg here");
-    d.mass = r.mass;
-    d.inertiaBody = r.inertiaBody;
-    d.prescribed = r.prescribed;
-  }
-}
-
 } // namespace
 
 template <class Real>
@@ -118,7 +91,7 @@ CoupledSolver<Real>::CoupledSolver(const parallel::Exec& exec, const sph::FluidS
   predicted_.resize(bodies_.size());
   corrected_.resize(bodies_.size());
   if (contact) {
-    takeBodies(*contact, bodies_);
+    adoptBodies(*contact, bodies_);
     contact->gravity.setZero(); // (28) comes with the held loads
     dem_.emplace(std::move(*contact));
     std::vector<RigidBodyState> states;

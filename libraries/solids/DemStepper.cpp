@@ -65,6 +65,32 @@ DemScene demScene(const SolidsDict& solids, const geometry::BoxDomain& domain)
   return scene;
 }
 
+void adoptBodies(DemScene& scene, const std::vector<RigidBody>& bodies)
+{
+  const auto fail = [](const std::string& what) {
+    throw core::Error("the contact scene's bodies are not the time folder's (" + what +
+                      "): constant/solidsDict changed after gcsphMeshSolids; run gcsphMeshSolids -overwrite and "
+                      "gcsphFillFluid -overwrite again");
+  };
+  if (scene.bodies.size() != bodies.size())
+    fail(std::to_string(scene.bodies.size()) + " bodies for " + std::to_string(bodies.size()));
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    DemBody& d = scene.bodies[b];
+    const RigidBody& r = bodies[b];
+    if (d.name != r.name)
+      fail("body " + std::to_string(b) + " is '" + d.name + "' there and '" + r.name + "' here");
+    if (d.motion != r.motion)
+      fail("body '" + r.name + "' moves " + motionName(d.motion) + " there and " + motionName(r.motion) + " here");
+    if (r.motion == BodyMotion::free && std::abs(d.mass - r.mass) > 1e-9 * r.mass)
+      fail("body '" + r.name + "' has mass " + std::to_string(d.mass) + " kg there and " + std::to_string(r.mass) +
+           " kg here");
+    d.mass = r.mass;
+    d.inertiaBody = r.inertiaBody;
+    d.prescribed = r.prescribed;
+  }
+}
+
+
 DemStepper::DemStepper(DemScene scene) : scene_(std::move(scene))
 {
   const std::size_t n = scene_.bodies.size();

@@ -86,6 +86,12 @@ struct DemScene {
 // the solidsDict has no contact block.
 DemScene demScene(const SolidsDict& solids, const geometry::BoxDomain& domain);
 
+// Makes the scene's bodies those of a time folder's records (<time>/solids): the same names
+// and motions in order, free bodies of the same mass (to 1e-9; solidsDict changed after
+// gcsphMeshSolids otherwise), and takes their mass, inertia and prescribed tables (the
+// records are what a run continues from). core::Error naming the body otherwise.
+void adoptBodies(DemScene& scene, const std::vector<RigidBody>& bodies);
+
 // A force and a moment about a body's centre of mass, world frame.
 struct DemLoad {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();

@@ -6,7 +6,8 @@
 # 2), the log names the contact set-up, postProcessing/contacts/0/contacts.dat has its
 # header and rows at the writes' times for the pair, the series' contact force columns are
 # equal and opposite on the two bodies; the same pair spanning a slab between symmetry planes
-# runs stably too; bad contact input (a pair of a material no body
+# runs stably too; a pure DEM run (no fluid cloud) rebounds a sphere at the set restitution,
+# writes like a coupled run and restarts; bad contact input (a pair of a material no body
 # has, a key misspelt) is an error naming constant/solidsDict and the line.
 # Usage: gcsphSolveContactTest.sh <bin dir> <source dir>
 set -u
@@ -48,6 +49,45 @@ done
 "$mesh" -case "$s" -noBanner > "$s/log.mesh" 2>&1 && "$fill" -case "$s" -noBanner > "$s/log.fill" 2>&1 ||
     { echo "pre-processing of the symmetry case failed"; cat "$s/log.mesh" "$s/log.fill"; exit 1; }
 "$solve" -case "$s" -noBanner > "$s/log" 2>&1; check "30 steps of the pair spanning a symmetry slab run stably" $?
+
+# Pure DEM: the mesher's output without the fill (no fluid cloud). A sphere of r = 1 mm,
+# half a millimetre above the floor, moving at 0.1 m/s towards it, no gravity: it rebounds
+# at e = 0.5 of that (the law's restitution, within 2 %), written like a coupled run.
+d=$work/dem
+cp -r "$src/tests/applications/touchingPrisms" "$d"
+cat > "$d/constant/solidsDict" <<'DICT'
+FoamFile { version 2.0; format ascii; class dictionary; location "constant"; object solidsDict; }
+gravity (0 0 0);
+bodies
+{
+    ball
+    {
+        shape { type sphere; radius 1e-3; }
+        density 1100;
+        position (4e-3 1.5e-3 1.5e-3);
+        velocity (0 -0.1 0);
+        projectedAreaDirection (0 -1 0);
+    }
+}
+contact { default { restitution 0.5; contactTime 1e-3; friction 0.1; } }
+DICT
+"$dict" "$d/system/controlDict" -entry endTime -set 1.2e-2 > /dev/null
+"$dict" "$d/system/controlDict" -entry writeInterval -set 10 > /dev/null
+"$mesh" -case "$d" -noBanner > "$d/log.mesh" 2>&1; check "pure DEM: gcsphMeshSolids" $?
+"$solve" -case "$d" -noBanner > "$d/log" 2>&1; check "pure DEM: gcsphSolve runs without a fluid cloud" $?
+grep -q "^Pure DEM (no fluid cloud at 0): 1 bodies, 4 walls" "$d/log"; check "pure DEM: logged as such" $?
+[ -f "$d/0.012/solids" ] && [ ! -d "$d/0.012/lagrangian" ]; check "pure DEM: time folders hold <time>/solids only" $?
+uy=$(awk '!/^#/ { v = $10 } END { print v }' "$d/postProcessing/solids/0/ball.dat")
+awk -v u="${uy:-nan}" 'BEGIN { d = u - 0.05; if (d < 0) d = -d; exit !(d < 0.02 * 0.05) }'
+check "pure DEM: rebound U_y = $uy m/s (e v = 0.05 within 2 %)" $?
+awk '!/^#/ && $2 == "wall:yMin" && $3 == "ball" { n++ } END { exit !(n >= 1) }' "$d/postProcessing/contacts/0/contacts.dat"
+check "pure DEM: the floor contact in the log" $?
+"$dict" "$d/system/controlDict" -entry startFrom -set latestTime > /dev/null
+"$dict" "$d/system/controlDict" -entry endTime -set 1.4e-2 > /dev/null
+"$solve" -case "$d" -noBanner > "$d/log.restart" 2>&1 && [ -f "$d/0.014/solids" ]; check "pure DEM: restart from latestTime" $?
+sed -i '/^contact/d' "$d/constant/solidsDict"
+"$solve" -case "$d" -noBanner > "$d/log.noContact" 2>&1; [ $? -ne 0 ] && grep -q "no contact block" "$d/log.noContact"
+check "no fluid cloud and no contact block is an error saying so" $?
 
 # Bad input: nothing is run, the message names the file and line.
 cp -r "$c" "$work/bad"; rm -rf "$work/bad"/0.0*

@@ -2,5 +2,5 @@
 # in libraries/sph (FluidSolver.cpp, a kernel source) and libraries/solids (the coupled
 # step with rigid bodies: CoupledSolver and its kernel sources).
 gcsph_add_executable(gcsphSolve
-  SOURCES gcsphSolve.cpp SolveControl.cpp SolidsControl.cpp
+  SOURCES gcsphSolve.cpp SolveControl.cpp SolidsControl.cpp DemRun.cpp
   DEPENDS gcsph::solids gcsph::io gcsph::sph gcsph::geometry gcsph::particles gcsph::core)

@@ -16,7 +16,9 @@
 // the walls (DEM sub-steps inside the step, CoupledSolver.hpp), and every write appends the
 // contacts of that time to postProcessing/contacts/<startTime>/contacts.dat
 // (io::ContactLogWriter: time, pair, features, overlap, forces, point, normal).
-// Without `solids` the run is the fluid's alone, unchanged.
+// Without `solids` the run is the fluid's alone, unchanged. With `solids`, a contact block
+// and no fluid cloud at the start time (gcsphMeshSolids run, gcsphFillFluid not) the run is
+// pure DEM (DemRun.hpp).
 //
 // Stops:
 //   endTime reached                  -> last time written, exit 0
@@ -31,6 +33,7 @@
 // output is exact to the digits FieldIO writes); with bodies too (<time>/solids holds their
 // state and last loads in round-trip digits, CoupledSolver.hpp says why that suffices),
 // except while bodies touch (the tangential springs are not written; CoupledSolver.hpp).
+#include "DemRun.hpp"
 #include "SolidsControl.hpp"
 #include "SolveControl.hpp"
 #include "core/Banner.hpp"
@@ -49,6 +52,7 @@
 #include "particles/ParticleStore.hpp"
 #include "solids/ContactLogRows.hpp"
 #include "solids/CoupledSolver.hpp"
+#include "solids/SolidsSeriesRows.hpp"
 #include "solids/SolidsState.hpp"
 #include "sph/FluidSolver.hpp"
 
@@ -96,30 +100,6 @@ std::string num(double v, int digits = 6)
 std::string vec(const Eigen::Vector3d& v, int digits = 6)
 {
   return "(" + num(v.x(), digits) + " " + num(v.y(), digits) + " " + num(v.z(), digits) + ")";
-}
-
-core::Vector row3(const Eigen::Vector3d& v)
-{
-  return {v.x(), v.y(), v.z()};
-}
-
-// One row of postProcessing/solids/<startTime>/<body>.dat.
-io::SolidsSeriesRow seriesRow(double time, const solids::BodyRecord& r)
-{
-  const solids::RigidBodyState& s = r.body.state;
-  io::SolidsSeriesRow row;
-  row.time = time;
-  row.position = row3(s.position);
-  row.orientation = {s.orientation.w(), s.orientation.x(), s.orientation.y(), s.orientation.z()};
-  row.velocity = row3(s.velocity);
-  row.angularVelocity = row3(s.angularVelocity);
-  row.pressureForce = row3(r.loads.pressureForce);
-  row.viscousForce = row3(r.loads.viscousForce);
-  row.contactForce = row3(r.loads.contactForce);
-  row.pressureMoment = row3(r.loads.pressureMoment);
-  row.viscousMoment = row3(r.loads.viscousMoment);
-  row.contactMoment = row3(r.loads.contactMoment);
-  return row;
 }
 
 template <class Real> class Run {
@@ -262,18 +242,10 @@ private:
       if (r.motion == solids::BodyMotion::prescribed)
         log_.info("  prescribed table of " + std::to_string(r.prescribed.times.size()) + " rows, t in [" +
                   num(r.prescribed.times.front()) + ", " + num(r.prescribed.times.back()) + "] s");
-      io::SolidsSeriesHeader h;
-      h.body = r.name;
-      h.density = r.density;
-      h.volume = r.volume;
-      h.mass = r.mass;
-      h.projectedArea = records[b].projectedArea;
-      h.characteristicLength = records[b].characteristicLength;
-      h.fluidDensity = control_.fluid.rho0;
-      h.nu = control_.fluid.nu;
-      h.gravity = row3(g);
+      const io::SolidsSeriesHeader h =
+          solids::seriesHeader(records[b], control_.fluid.rho0, control_.fluid.nu, g);
       series_.emplace_back(caseDir_.root(), start_.name, h);
-      series_.back().writeRow(seriesRow(start_.value, records[b]));
+      series_.back().writeRow(solids::seriesRow(start_.value, records[b]));
     }
     log_.info("Bodies' time series in " + series_.front().path().parent_path().string());
     if (coupled_->hasContact()) {
@@ -364,7 +336,7 @@ private:
     }
     writer.commit();
     for (std::size_t b = 0; b < bodies.size(); ++b)
-      series_[b].writeRow(seriesRow(t, bodies[b]));
+      series_[b].writeRow(solids::seriesRow(t, bodies[b]));
     if (contactLog_)
       writeContacts(t);
     const sph::FluidSolverDiagnostics d = diagnostics();
@@ -459,6 +431,11 @@ int run(int argc, char* argv[])
 
   std::signal(SIGINT, requestStop);
   std::signal(SIGTERM, requestStop);
+  if (bodies && !std::filesystem::exists(caseDir.timePath(start.name) / "lagrangian" / "fluid")) {
+    const int rc = solve::runPureDem(caseDir, control, start, *bodies, log, stopRequested); // DemRun.hpp
+    log.info("End");
+    return rc;
+  }
   const int rc = control.doublePrecision ? Run<double>(caseDir, control, exec, start, bodies, log).loop()
                                          : Run<float>(caseDir, control, exec, start, bodies, log).loop();
   log.info("End");

@@ -1,0 +1,143 @@
+#include "DemRun.hpp"
+
+#include "core/Error.hpp"
+#include "core/TimeFolderWriter.hpp"
+#include "core/TimeName.hpp"
+#include "io/ContactLogWriter.hpp"
+#include "io/SolidsSeriesWriter.hpp"
+#include "solids/ContactLogRows.hpp"
+#include "solids/DemStepper.hpp"
+#include "solids/SolidsSeriesRows.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace gcsph::solve {
+
+namespace {
+
+std::string num(double v, int digits = 6)
+{
+  std::ostringstream os;
+  os.precision(digits);
+  os << v;
+  return os.str();
+}
+
+} // namespace
+
+int runPureDem(const core::CaseDirectory& caseDir, const SolveControl& control, const core::CaseDirectory::Time& start,
+               const SolidsControl& bodies, core::Log& log, const volatile std::sig_atomic_t& stop)
+{
+  if (!bodies.contact)
+    throw core::Error("the start time " + start.name + " has bodies but no fluid cloud (lagrangian/fluid), and " +
+                      bodies.solidsDictFile +
+                      " has no contact block: run gcsphFillFluid for a coupled run, or add a contact block for a "
+                      "pure DEM run");
+  std::vector<solids::BodyRecord> records = bodies.bodies;
+  std::vector<solids::RigidBody> rigid;
+  for (const auto& r : records)
+    rigid.push_back(r.body);
+  solids::DemScene scene = *bodies.contact;
+  solids::adoptBodies(scene, rigid);
+  scene.gravity = bodies.gravity; // the weight; no fluid, no buoyancy
+  solids::DemStepper dem(scene);
+  std::vector<solids::RigidBodyState> states;
+  for (const auto& r : records)
+    states.push_back(r.body.state);
+  solids::DemState state = dem.start(std::move(states), start.value);
+
+  const double dt = control.fluid.dt;
+  const double span = control.endTime - start.value;
+  const long long nSteps = span > 0 ? static_cast<long long>(std::ceil(span / dt - 1e-6)) : 0;
+  log.info("Pure DEM (no fluid cloud at " + start.name + "): " + std::to_string(records.size()) + " bodies, " +
+           std::to_string(dem.scene().walls.size()) + " walls, gravity (" + num(scene.gravity.x()) + " " +
+           num(scene.gravity.y()) + " " + num(scene.gravity.z()) + ") m/s^2 (weight only), step " + num(dt, 8) +
+           " s in sub-steps of at most " + num(dem.substep()) + " s, " + std::to_string(nSteps) + " steps to endTime " +
+           num(control.endTime));
+  if (nSteps == 0) {
+    log.info("Start time " + start.name + " is at or after endTime " + num(control.endTime) + ": nothing to do");
+    return 0;
+  }
+  // The weight in the records' loads (28) with rho_f = 0; contact from each step's mean.
+  const auto setLoads = [&](const std::vector<solids::DemLoad>& contact) {
+    for (std::size_t b = 0; b < records.size(); ++b) {
+      solids::BodyLoads& l = records[b].loads;
+      l = solids::BodyLoads{};
+      if (records[b].body.motion == solids::BodyMotion::free)
+        l.gravityForce = records[b].body.mass * scene.gravity;
+      if (!contact.empty()) {
+        l.contactForce = contact[b].force;
+        l.contactMoment = contact[b].moment;
+      }
+      records[b].body.state = state.bodies[b];
+    }
+  };
+  setLoads({});
+  std::vector<io::SolidsSeriesWriter> series;
+  for (const auto& r : records) {
+    // The header carries constant/transportProperties as every series does (gcsphDrag reads it).
+    series.emplace_back(caseDir.root(), start.name,
+                        solids::seriesHeader(r, control.fluid.rho0, control.fluid.nu, scene.gravity));
+    series.back().writeRow(solids::seriesRow(start.value, r));
+  }
+  io::ContactLogWriter contacts(caseDir.root(), start.name);
+  const auto writeContacts = [&](double t) {
+    std::vector<io::ContactLogRow> rows = solids::contactLogRows(dem.scene(), state);
+    for (auto& r : rows)
+      r.time = t;
+    contacts.writeRows(rows);
+  };
+  writeContacts(start.value);
+  log.info("Bodies' time series in " + series.front().path().parent_path().string() + ", contact log " +
+           contacts.path().string());
+
+  const long long stepsPerWrite =
+      control.writeControl == WriteControl::timeStep ? static_cast<long long>(control.writeInterval) : 0;
+  double nextWrite = start.value + control.writeInterval;
+  const auto wallStart = std::chrono::steady_clock::now();
+  for (long long step = 1; step <= nSteps; ++step) {
+    const std::vector<solids::DemLoad> contact = dem.advance(state, dt);
+    const double t = start.value + static_cast<double>(step) * dt;
+    state.time = t;
+    setLoads(contact);
+    for (const auto& r : records)
+      if (!r.body.state.position.allFinite() || !r.body.state.velocity.allFinite())
+        throw core::Error("the DEM run went unstable at step " + std::to_string(step) + ", time " + num(t, 10) +
+                          ": body '" + r.body.name + "' has a NaN in its state. Nothing was written for this time.");
+    bool write = step == nSteps;
+    if (stepsPerWrite > 0)
+      write = write || step % stepsPerWrite == 0;
+    else if (t >= nextWrite - 1e-6 * dt) {
+      write = true;
+      while (nextWrite <= t + 1e-6 * dt)
+        nextWrite += control.writeInterval;
+    }
+    const bool stopNow = stop != 0;
+    if (write || stopNow) {
+      const std::string name = core::timeName(t, control.timePrecision);
+      core::TimeFolderWriter writer(caseDir, name);
+      solids::writeSolidsState(solids::solidsStatePath(writer.path()), records, name);
+      writer.commit();
+      for (std::size_t b = 0; b < records.size(); ++b)
+        series[b].writeRow(solids::seriesRow(t, records[b]));
+      writeContacts(t);
+      const solids::DemEnergy e = dem.energy(state);
+      log.info("Wrote time " + name + ": " + std::to_string(state.contacts.size()) + " contacts, energy kinetic " +
+               num(e.kinetic) + " J, potential " + num(e.potential) + " J, elastic " + num(e.elastic) + " J");
+    }
+    if (stopNow) {
+      log.info("Stop requested (signal): wrote time " + core::timeName(t, control.timePrecision) +
+               "; continue with startFrom latestTime");
+      return 0;
+    }
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+  log.info("Pure DEM: " + std::to_string(nSteps) + " steps in " + num(wall, 3) + " s of wall time");
+  return 0;
+}
+
+} // namespace gcsph::solve
