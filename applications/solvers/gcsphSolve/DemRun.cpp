@@ -51,8 +51,7 @@ int runPureDem(const core::CaseDirectory& caseDir, const SolveControl& control, 
   solids::DemState state = dem.start(std::move(states), start.value);
 
   const double dt = control.fluid.dt;
-  const double span = control.endTime - start.value;
-  const long long nSteps = span > 0 ? static_cast<long long>(std::ceil(span / dt - 1e-6)) : 0;
+  const long long nSteps = stepsToEnd(control, start.value);
   log.info("Pure DEM (no fluid cloud at " + start.name + "): " + std::to_string(records.size()) + " bodies, " +
            std::to_string(dem.scene().walls.size()) + " walls, gravity (" + num(scene.gravity.x()) + " " +
            num(scene.gravity.y()) + " " + num(scene.gravity.z()) + ") m/s^2 (weight only), step " + num(dt, 8) +
@@ -95,9 +94,7 @@ int runPureDem(const core::CaseDirectory& caseDir, const SolveControl& control, 
   log.info("Bodies' time series in " + series.front().path().parent_path().string() + ", contact log " +
            contacts.path().string());
 
-  const long long stepsPerWrite =
-      control.writeControl == WriteControl::timeStep ? static_cast<long long>(control.writeInterval) : 0;
-  double nextWrite = start.value + control.writeInterval;
+  WriteSchedule schedule(control, start.value, nSteps);
   const auto wallStart = std::chrono::steady_clock::now();
   for (long long step = 1; step <= nSteps; ++step) {
     const std::vector<solids::DemLoad> contact = dem.advance(state, dt);
@@ -108,14 +105,7 @@ int runPureDem(const core::CaseDirectory& caseDir, const SolveControl& control, 
       if (!r.body.state.position.allFinite() || !r.body.state.velocity.allFinite())
         throw core::Error("the DEM run went unstable at step " + std::to_string(step) + ", time " + num(t, 10) +
                           ": body '" + r.body.name + "' has a NaN in its state. Nothing was written for this time.");
-    bool write = step == nSteps;
-    if (stepsPerWrite > 0)
-      write = write || step % stepsPerWrite == 0;
-    else if (t >= nextWrite - 1e-6 * dt) {
-      write = true;
-      while (nextWrite <= t + 1e-6 * dt)
-        nextWrite += control.writeInterval;
-    }
+    const bool write = schedule.due(step, t);
     const bool stopNow = stop != 0;
     if (write || stopNow) {
       const std::string name = core::timeName(t, control.timePrecision);

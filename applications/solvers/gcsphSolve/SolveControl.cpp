@@ -163,4 +163,29 @@ SolveControl readSolveControl(const CaseDictionaries& d)
   return c;
 }
 
+long long stepsToEnd(const SolveControl& c, double start)
+{
+  const double span = c.endTime - start;
+  return span > 0 ? static_cast<long long>(std::ceil(span / c.fluid.dt - 1e-6)) : 0;
+}
+
+WriteSchedule::WriteSchedule(const SolveControl& c, double start, long long steps)
+    : stepsPerWrite_(c.writeControl == WriteControl::timeStep ? static_cast<long long>(c.writeInterval) : 0),
+      interval_(c.writeInterval), next_(start + c.writeInterval), dt_(c.fluid.dt), last_(steps)
+{
+}
+
+bool WriteSchedule::due(long long step, double t)
+{
+  bool write = step == last_;
+  if (stepsPerWrite_ > 0)
+    return write || step % stepsPerWrite_ == 0;
+  if (t >= next_ - 1e-6 * dt_) {
+    write = true;
+    while (next_ <= t + 1e-6 * dt_)
+      next_ += interval_;
+  }
+  return write;
+}
+
 } // namespace gcsph::solve

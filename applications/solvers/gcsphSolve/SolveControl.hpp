@@ -63,4 +63,21 @@ struct CaseDictionaries {
 // the file, line and keyword).
 SolveControl readSolveControl(const CaseDictionaries& d);
 
+// The steps of deltaT from `start` to endTime (0 when start is at or after it).
+long long stepsToEnd(const SolveControl& c, double start);
+
+// When a run writes: every writeInterval steps (writeControl timeStep) or at the first step
+// at or past each multiple of writeInterval from the start (runTime), and at the last step.
+class WriteSchedule {
+public:
+  WriteSchedule(const SolveControl& c, double start, long long steps);
+  // Whether step `step` (1-based; its end time t) writes.
+  bool due(long long step, double t);
+
+private:
+  long long stepsPerWrite_ = 0; // timeStep; 0 for runTime
+  double interval_ = 0, next_ = 0, dt_ = 0;
+  long long last_ = 0;
+};
+
 } // namespace gcsph::solve

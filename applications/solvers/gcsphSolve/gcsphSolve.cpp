@@ -131,8 +131,7 @@ public:
   int loop()
   {
     const double dt = control_.fluid.dt;
-    const double span = control_.endTime - start_.value;
-    const long long nSteps = span > 0 ? static_cast<long long>(std::ceil(span / dt - 1e-6)) : 0;
+    const long long nSteps = solve::stepsToEnd(control_, start_.value);
     if (nSteps == 0) {
       log_.info("Start time " + start_.name + " is at or after endTime " + num(control_.endTime) + ": nothing to do");
       return 0;
@@ -140,9 +139,7 @@ public:
     log_.info("Time step " + num(dt, 8) + " s, " + std::to_string(nSteps) + " steps to endTime " +
               num(control_.endTime) + ", " + std::to_string(fluid().store().size()) + " particles (" +
               std::to_string(fluid().fluidCount()) + " fluid)");
-    const long long stepsPerWrite =
-        control_.writeControl == solve::WriteControl::timeStep ? static_cast<long long>(control_.writeInterval) : 0;
-    double nextWrite = start_.value + control_.writeInterval;
+    solve::WriteSchedule schedule(control_, start_.value, nSteps);
     const auto wallStart = std::chrono::steady_clock::now();
     auto lastReport = wallStart;
     for (long long step = 1; step <= nSteps; ++step) {
@@ -175,14 +172,7 @@ public:
               "(courantFactor), raise cs, or check the initial state.";
         throw core::Error(os.str());
       }
-      bool write = step == nSteps;
-      if (stepsPerWrite > 0)
-        write = write || step % stepsPerWrite == 0;
-      else if (t >= nextWrite - 1e-6 * dt) {
-        write = true;
-        while (nextWrite <= t + 1e-6 * dt)
-          nextWrite += control_.writeInterval;
-      }
+      const bool write = schedule.due(step, t);
       const bool stop = stopRequested != 0;
       if (write || stop)
         writeTime(t);
