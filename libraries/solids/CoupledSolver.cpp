@@ -8,7 +8,6 @@
 #include "solids/SolidSurfaceKinematics.hpp"
 #include "solids/SurfaceTraction.hpp"
 
-#include <cmath>
 #include <limits>
 #include <string>
 

@@ -68,14 +68,20 @@ int runPureDem(const core::CaseDirectory& caseDir, const SolveControl& control, 
       l = solids::BodyLoads{};
       if (records[b].body.motion == solids::BodyMotion::free)
         l.gravityForce = records[b].body.mass * scene.gravity;
-      if (!contact.empty()) {
-        l.contactForce = contact[b].force;
-        l.contactMoment = contact[b].moment;
-      }
+      l.contactForce = contact[b].force;
+      l.contactMoment = contact[b].moment;
       records[b].body.state = state.bodies[b];
     }
   };
-  setLoads({});
+  // At the start the records' own contact loads (zero at time 0; a restart's last step's).
+  for (auto& r : records) {
+    const solids::BodyLoads read = r.loads;
+    r.loads = solids::BodyLoads{};
+    r.loads.contactForce = read.contactForce;
+    r.loads.contactMoment = read.contactMoment;
+    if (r.body.motion == solids::BodyMotion::free)
+      r.loads.gravityForce = r.body.mass * scene.gravity;
+  }
   std::vector<io::SolidsSeriesWriter> series;
   for (const auto& r : records) {
     // The header carries constant/transportProperties as every series does (gcsphDrag reads it).
