@@ -29,6 +29,10 @@ struct Hydrostatic : ::testing::Test {
   parallel::DeviceArray<double> pOut{parallel::Backend::cpu, n};
   parallel::DeviceArray<std::int32_t> fell{parallel::Backend::cpu, n};
 
+  // The fluid at rest has lap u = 0 (DeviceArray does not zero its memory: uninitialised,
+  // the wall's n.(nu lap u) term read garbage and the exact-zero check failed at one thread).
+  Hydrostatic() { lapU.zero(); }
+
   static double exact(const Vec3d& x) { return rho0 * g * (H - x.y); }
 
   void sweep(Vec3d gFluid, sph::WallViscousTerm viscous = sph::WallViscousTerm::boundary)
