@@ -4,12 +4,17 @@ namespace gcsph::solids {
 
 std::vector<io::ContactLogRow> contactLogRows(const DemScene& scene, const DemState& state)
 {
+  return contactLogRows(scene, state, state.time);
+}
+
+std::vector<io::ContactLogRow> contactLogRows(const DemScene& scene, const DemState& state, double time)
+{
   std::vector<io::ContactLogRow> rows;
   for (const ContactRecord& r : state.contacts) {
     if (!(r.geometry.depth > 0.0))
       continue;
     io::ContactLogRow row;
-    row.time = state.time;
+    row.time = time;
     row.first = r.withWall() ? io::contactLogWallName(scene.walls[r.wall()].name) : scene.bodies[r.first].name;
     row.second = scene.bodies[r.second].name;
     row.featureA = r.geometry.featureA;

@@ -22,7 +22,8 @@
 // p_i = sum_j V_j W_ij p_j / sum_j V_j W_ij and u_i likewise with its normal component
 // removed (their current values where no fluid is in reach), and are flagged. The pair then
 // ran its 200 steps (tests/applications/gcsphSolveContactTest.sh, symmetry case). Effect on
-// tutorials/settlingCylinder -quick (16 covered particles switch): U_y(1 ms) +0.052 %,
+// tutorials/settlingCylinder -quick (16 more particles take the means: its boundary fallback
+// count at 1 ms went from 8 to 24): U_y(1 ms) +0.052 %,
 // C_D over 0.5-1 ms -0.23 % (3128.6 -> 3121.3); a plane with fluid in front is untouched.
 #include "parallel/Exec.hpp"
 #include "parallel/Span.hpp"

@@ -30,7 +30,8 @@ check "the pair's contact rows at the write times 0.0005 and 0.001" $?
 lead=$c/postProcessing/solids/0/leading.dat; trail=$c/postProcessing/solids/0/trailing.dat
 fc() { awk '/^#/ { split($0, h, " "); for (i = 2; i in h; ++i) if (h[i] == "Fcy") k = i - 1; next } { v = $k } END { print v }' "$1"; }
 awk -v a="$(fc "$lead")" -v b="$(fc "$trail")" 'BEGIN { d = a + b; if (d < 0) d = -d; exit !(b > 0 && a < 0 && d <= 1e-12 * b) }'
-check "contact forces on the pair equal and opposite (Fcy $(fc "$lead"), $(fc "$trail"))" $?
+rc=$?  # before the description's $(...) resets $?
+check "contact forces on the pair equal and opposite (Fcy $(fc "$lead"), $(fc "$trail"))" $rc
 # The same pair spanning a slab between symmetry planes (the paper's DKT set-up: the ends on
 # the planes, unsampled): 30 steps run (sph/SymmetryBoundary.hpp: without the Shepard means
 # at the layer particles under the prisms' ends the run stopped at step 19).

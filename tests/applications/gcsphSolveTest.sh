@@ -126,7 +126,8 @@ grep -qE "velocityDerivatives +correctionPass" "$work/velCorr/log" && grep -qE "
 check "velocityDerivatives logged" $?
 ke() { awk '!/^#/ && $1 == 0.01 {print $2}' "$1/postProcessing/diagnostics/0/diagnostics.dat"; }
 awk -v a="$(ke "$work/one")" -v b="$(ke "$work/velCorr")" 'BEGIN {d = a - b; if (d < 0) d = -d; exit !(a > 0 && d <= 1e-8 * a)}'
-check "velocityDerivatives correctionPass: kinetic energy at 0.01 as ownPass's to 1e-8 ($(ke "$work/one") / $(ke "$work/velCorr"))" $?
+rc=$?  # before the description's $(...) resets $?
+check "velocityDerivatives correctionPass: kinetic energy at 0.01 as ownPass's to 1e-8 ($(ke "$work/one") / $(ke "$work/velCorr"))" $rc
 
 # sphSchemes shifting/boundaries: mirror (default) or the boundary particles in (17).
 newCase "$work/shiftLayer"

@@ -82,7 +82,8 @@ paste -d ' ' <(xyz "$work/ordered/lagrangian/fluid/positions") <(xyz "$work/c/0/
       for (k = 4; k <= 6; ++k) { lo = $k; hi = (k == 6 ? 0.1 : 1) - $k; if (lo < near) near = lo; if (hi < near) near = hi } }
     BEGIN { near = 1 } END { printf "largest %g nearest %g moved %d\n", big, near, moved
                              exit !(big <= 0.015 * (1 + 1e-9) && big > 0.012 && near >= 0.025 * (1 - 1e-9) && moved > 2300) }' > "$work/disorder.txt"
-check "disorder: each component within 0.3 delta0, none closer than delta0/2 to a face ($(cat "$work/disorder.txt"))" $?
+rc=$?  # before the description's $(...) resets $?
+check "disorder: each component within 0.3 delta0, none closer than delta0/2 to a face ($(cat "$work/disorder.txt"))" $rc
 cp -r "$work/c/0" "$work/disordered"
 "$fill" -case "$work/c" -overwrite > "$work/log" 2>&1
 diff -r "$work/c/0" "$work/disordered" > /dev/null; check "disorder: the same seed gives the same 0/" $?

@@ -120,13 +120,7 @@ near "$(value "$out" Re)" 13.875 0.001; check "Re = U_t 2r / nu = 13.9" $?
 cd37=$(awk -v r=$r 'BEGIN { printf "%.17g", 3 * 250 * 9.81 * r / (1000 * 0.0555^2) }')
 near "$(value "$out" C_D37)" "$cd37" 0.002 && near "$(value "$out" C_D36)" "$cd37" 0.004
 check "C_D (36) and (37) = 3 (rho_s - rho_f) g r / (rho_f U_t^2) = $cd37" $?
-if command -v gnuplot > /dev/null 2>&1; then
-    (cd "$work/c" && ./plotSettling > "$work/log.plot" 2>&1) && [ -s "$work/c/settling.png" ]
-    check "plotSettling writes settling.png from both runs" $?
-else
-    (cd "$work/c" && ./plotSettling > "$work/log.plot" 2>&1) && grep -q "gnuplot is not installed" "$work/log.plot"
-    check "plotSettling without gnuplot: a note, exit 0" $?
-fi
+checkPlotSettling "$work/c" "both runs merged" "$work/log.plot"
 rm -rf "$work/c/postProcessing"
 (cd "$work/c" && ./plotSettling > "$work/log.plot" 2>&1); rc=$?
 if command -v gnuplot > /dev/null 2>&1; then

@@ -248,13 +248,7 @@ awk '$1 == "rho1250" { q = $7 / $6 / 5 } $1 == "rho1500" { p = $7 / $6 / 3 }
      END { exit !(q > 0.999 && q < 1.001 && p > 0.999 && p < 1.001) }' "$work/results" &&
     [ "$(grep -c '^rho1' "$work/results")" = 3 ]
 check "results table: every case, C_D in the paper's convention = rho_s / (rho_s - rho_f) C_D (37)" $?
-if command -v gnuplot > /dev/null 2>&1; then
-    (cd "$work/sphereDensity" && ./plotSettling > "$work/log.plot" 2>&1) && [ -s "$work/sphereDensity/settling.png" ]
-    check "sphereDensity: plotSettling writes settling.png" $?
-else
-    (cd "$work/sphereDensity" && ./plotSettling > "$work/log.plot" 2>&1) && grep -q "gnuplot is not installed" "$work/log.plot"
-    check "sphereDensity: plotSettling without gnuplot: a note, exit 0" $?
-fi
+checkPlotSettling "$work/sphereDensity" sphereDensity "$work/log.plot"
 
 # -------------------------------------------------------------------------- ringConfinement
 newFamily ringConfinement

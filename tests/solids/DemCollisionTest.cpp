@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <gtest/gtest.h>
 #include <numbers>
+#include <string>
 
 namespace gcsph::solids {
 namespace {
@@ -55,6 +56,30 @@ Collision collide(DemStepper& dem, DemState s, Overlap overlap, Rebound rebound,
   return {rebound(s) / approach, end - onset};
 }
 
+// The collisions' checks against the law's e and t_c (2 % and 5 %) and their worst errors.
+struct CollisionErrors {
+  double tc = 0.0;
+  double worstE = 0.0, worstT = 0.0;
+
+  void check(const Collision& c, double e, const std::string& what)
+  {
+    EXPECT_NEAR(c.restitution / e, 1.0, 0.02) << what;
+    EXPECT_NEAR(c.duration / tc, 1.0, 0.05) << what;
+    worstE = std::max(worstE, std::abs(c.restitution / e - 1.0));
+    worstT = std::max(worstT, std::abs(c.duration / tc - 1.0));
+  }
+  void print(const char* label) const
+  {
+    std::printf("%s: worst restitution error %.3g %%, worst contact-time error %.3g %%\n", label, 100 * worstE,
+                100 * worstT);
+  }
+};
+
+std::string eAndPhase(double e, double phase)
+{
+  return "e " + std::to_string(e) + " phase " + std::to_string(phase);
+}
+
 ContactSettings settings(double e, double tc)
 {
   const ContactParameters p{e, tc, 0.3}; // e, t_c, mu
@@ -64,7 +89,7 @@ ContactSettings settings(double e, double tc)
 TEST(DemCollision, SphereOnSphereRestitutionAndContactTime)
 {
   const double tc = 1e-4, v = 0.1, ra = 1e-3, rb = 1.5e-3;
-  double worstE = 0.0, worstT = 0.0;
+  CollisionErrors errors{tc};
   for (double e : {0.1, 0.3, 0.5, 0.7, 0.9})
     for (double phase : {0.0, 0.3, 0.6, 0.9}) {
       DemScene scene;
@@ -78,19 +103,15 @@ TEST(DemCollision, SphereOnSphereRestitutionAndContactTime)
       const Collision c = collide(
           dem, s, [&](const DemState& x) { return ra + rb - (x.bodies[1].position - x.bodies[0].position).norm(); },
           [](const DemState& x) { return x.bodies[1].velocity.x() - x.bodies[0].velocity.x(); }, v);
-      EXPECT_NEAR(c.restitution / e, 1.0, 0.02) << "e " << e << " phase " << phase;
-      EXPECT_NEAR(c.duration / tc, 1.0, 0.05) << "e " << e << " phase " << phase;
-      worstE = std::max(worstE, std::abs(c.restitution / e - 1.0));
-      worstT = std::max(worstT, std::abs(c.duration / tc - 1.0));
+      errors.check(c, e, eAndPhase(e, phase));
     }
-  std::printf("sphere-sphere: worst restitution error %.3g %%, worst contact-time error %.3g %%\n", 100 * worstE,
-              100 * worstT);
+  errors.print("sphere-sphere");
 }
 
 TEST(DemCollision, SphereOnWallRestitutionAndContactTime)
 {
   const double tc = 2e-4, v = 0.05, r = 2e-3;
-  double worstE = 0.0, worstT = 0.0;
+  CollisionErrors errors{tc};
   for (double e : {0.1, 0.3, 0.5, 0.7, 0.9})
     for (double phase : {0.0, 0.45, 0.8}) {
       DemScene scene;
@@ -103,13 +124,9 @@ TEST(DemCollision, SphereOnWallRestitutionAndContactTime)
       const Collision c = collide(
           dem, s, [&](const DemState& x) { return r - x.bodies[0].position.y(); },
           [](const DemState& x) { return x.bodies[0].velocity.y(); }, v);
-      EXPECT_NEAR(c.restitution / e, 1.0, 0.02) << "e " << e << " phase " << phase;
-      EXPECT_NEAR(c.duration / tc, 1.0, 0.05) << "e " << e << " phase " << phase;
-      worstE = std::max(worstE, std::abs(c.restitution / e - 1.0));
-      worstT = std::max(worstT, std::abs(c.duration / tc - 1.0));
+      errors.check(c, e, eAndPhase(e, phase));
     }
-  std::printf("sphere-wall: worst restitution error %.3g %%, worst contact-time error %.3g %%\n", 100 * worstE,
-              100 * worstT);
+  errors.print("sphere-wall");
 }
 
 // Face-down impacts of a cube (one contact, a four-point manifold) and of the ring (12
@@ -126,7 +143,7 @@ TEST(DemCollision, FlatImpactsOfACubeAndARing)
     double halfHeight;
     Eigen::Quaterniond q;
   } bodies[2] = {{&cube, 1e-3, Eigen::Quaterniond::Identity()}, {&ring, 0.875e-3, flat}};
-  double worstE = 0.0, worstT = 0.0;
+  CollisionErrors errors{tc};
   for (const auto& body : bodies)
     for (double e : {0.1, 0.5, 0.9}) {
       DemScene scene;
@@ -140,14 +157,10 @@ TEST(DemCollision, FlatImpactsOfACubeAndARing)
       const Collision c = collide(
           dem, s, [&](const DemState& x) { return h0 - x.bodies[0].position.y(); },
           [](const DemState& x) { return x.bodies[0].velocity.y(); }, v);
-      EXPECT_NEAR(c.restitution / e, 1.0, 0.02) << body.shape->describe() << " e " << e;
-      EXPECT_NEAR(c.duration / tc, 1.0, 0.05) << body.shape->describe() << " e " << e;
+      errors.check(c, e, body.shape->describe() + " e " + std::to_string(e));
       EXPECT_LT(s.bodies[0].angularVelocity.norm(), 1e-9) << "a flat impact must not spin the body";
-      worstE = std::max(worstE, std::abs(c.restitution / e - 1.0));
-      worstT = std::max(worstT, std::abs(c.duration / tc - 1.0));
     }
-  std::printf("cube and ring face down: worst restitution error %.3g %%, worst contact-time error %.3g %%\n",
-              100 * worstE, 100 * worstT);
+  errors.print("cube and ring face down");
 }
 
 // advance() returns the contact force averaged over the interval: times dt it is each

@@ -90,13 +90,7 @@ int runPureDem(const core::CaseDirectory& caseDir, const SolveControl& control, 
     series.back().writeRow(solids::seriesRow(start.value, r));
   }
   io::ContactLogWriter contacts(caseDir.root(), start.name);
-  const auto writeContacts = [&](double t) {
-    std::vector<io::ContactLogRow> rows = solids::contactLogRows(dem.scene(), state);
-    for (auto& r : rows)
-      r.time = t;
-    contacts.writeRows(rows);
-  };
-  writeContacts(start.value);
+  contacts.writeRows(solids::contactLogRows(dem.scene(), state, start.value));
   log.info("Bodies' time series in " + series.front().path().parent_path().string() + ", contact log " +
            contacts.path().string());
 
@@ -120,7 +114,7 @@ int runPureDem(const core::CaseDirectory& caseDir, const SolveControl& control, 
       writer.commit();
       for (std::size_t b = 0; b < records.size(); ++b)
         series[b].writeRow(solids::seriesRow(t, records[b]));
-      writeContacts(t);
+      contacts.writeRows(solids::contactLogRows(dem.scene(), state, t));
       const solids::DemEnergy e = dem.energy(state);
       log.info("Wrote time " + name + ": " + std::to_string(state.contacts.size()) + " contacts, energy kinetic " +
                num(e.kinetic) + " J, potential " + num(e.potential) + " J, elastic " + num(e.elastic) + " J");

@@ -251,20 +251,10 @@ private:
         log_.info("  body '" + dem.scene().bodies[b].name + "': contact shape " +
                   dem.scene().bodies[b].shape->describe());
       contactLog_.emplace(caseDir_.root(), start_.name);
-      writeContacts(start_.value);
+      contactLog_->writeRows(
+          solids::contactLogRows(dem.scene(), coupled_->contactState(), start_.value));
       log_.info("Contact log in " + contactLog_->path().string());
     }
-  }
-
-  // The contacts of the current state into the log, at the write's time t (the rows of a
-  // write and the series' row of that write carry the same number).
-  void writeContacts(double t)
-  {
-    std::vector<io::ContactLogRow> rows =
-        solids::contactLogRows(coupled_->contactStepper().scene(), coupled_->contactState());
-    for (auto& r : rows)
-      r.time = t;
-    contactLog_->writeRows(rows);
   }
 
   // The -profile table: per stage the time, the time per step and the share of the steps'
@@ -328,7 +318,7 @@ private:
     for (std::size_t b = 0; b < bodies.size(); ++b)
       series_[b].writeRow(solids::seriesRow(t, bodies[b]));
     if (contactLog_)
-      writeContacts(t);
+      contactLog_->writeRows(solids::contactLogRows(coupled_->contactStepper().scene(), coupled_->contactState(), t));
     const sph::FluidSolverDiagnostics d = diagnostics();
     std::ofstream out(diagnosticsFile_, std::ios::app);
     out << name << ' ' << num(d.kineticEnergy, 10) << ' ' << num(d.maxSpeed, 10) << ' ' << num(d.minDensityRatio, 10)
