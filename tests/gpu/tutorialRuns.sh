@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# Runs on the GPU machine (the device tool), from the repository root, with .device-carry
+# carried (tests/gpu/prepareDeviceCarry.sh): the full cases of the tutorials named, each with
+# its own Allrun on a copy under /tmp, all at once on the one card (backend cuda; the CPU
+# threads shared out), each cut off after the limit. For each run, $OUT/<run>.tar.gz holds
+# the logs, postProcessing/ and log.* of the tutorial's own scripts, and $OUT/<run>.wall the
+# wall time of its Allrun in seconds and Allrun's exit status.
+# Usage: tests/gpu/tutorialRuns.sh [-limit S] run...
+#   run: dkt | multiParticle/spheres | multiParticle/rings | <tutorial> (Allrun with no arguments)
+set -uo pipefail
+limit=540
+[ "${1:-}" = -limit ] && { limit=$2; shift 2; }
+[ $# -gt 0 ] || { echo "usage: tests/gpu/tutorialRuns.sh [-limit S] run..." >&2; exit 1; }
+out=${OUT:-/tmp/gcsph-device}
+mkdir -p "$out"
+root=$PWD
+export GCSPH_ROOT=$root
+export PATH=$root/.device-carry/bin:$PATH
+export LD_LIBRARY_PATH=$root/.device-carry/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}
+cores=$(nproc)
+export OMP_NUM_THREADS=$(( cores / $# > 0 ? cores / $# : 1 ))
+nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader | tee "$out/gpu.txt"
+work=$(mktemp -d)
+pids=()
+for run in "$@"; do
+    tutorial=${run%%/*}
+    name=${run//\//_}
+    args=""
+    [ "$tutorial" != "$run" ] && args=${run#*/}
+    copy=$work/$name
+    cp -r "tutorials/$tutorial" "$copy"
+    # The cases' backend: cuda, in the case's controlDict or the common one it includes.
+    for d in "$copy"/system/controlDict "$copy"/*/system/controlDict "$copy"/common/controlDict; do
+        [ -f "$d" ] && grep -q '^backend' "$d" && gcsphDictionary "$d" -entry backend -set cuda > /dev/null
+    done
+    (
+        cd "$copy" || exit 1
+        start=$(date +%s.%N)
+        timeout "$limit" ./Allrun $args > log.Allrun 2>&1
+        rc=$?
+        awk -v a="$start" -v b="$(date +%s.%N)" -v rc=$rc 'BEGIN { printf "%.1f s rc=%d\n", b - a, rc }' > "$out/$name.wall"
+        tar czf "$out/$name.tar.gz" $(ls -d log.* */log.* postProcessing */postProcessing 2>/dev/null)
+    ) &
+    pids+=($!)
+done
+for p in "${pids[@]}"; do wait "$p"; done
+for run in "$@"; do
+    name=${run//\//_}
+    echo "== $run: $(cat "$out/$name.wall")"
+    tar xzf "$out/$name.tar.gz" -O --wildcards '*log.Allrun' 2>/dev/null | tail -15
+done
