@@ -88,15 +88,38 @@ SampleSet readPoints(const core::Dictionary& d, const std::string& name)
   return s;
 }
 
+SampleSet readParticles(const core::Dictionary& d, const std::string& name)
+{
+  d.checkKeys({"min", "max", "fields"});
+  SampleSet s;
+  s.name = name;
+  s.type = SampleSet::Type::particles;
+  s.where = d.where();
+  s.min = d.get<core::Vector>("min");
+  s.max = d.get<core::Vector>("max");
+  checkFinite(d, "min", s.min);
+  checkFinite(d, "max", s.max);
+  for (int a = 0; a < 3; ++a)
+    if (s.min[a] > s.max[a])
+      throw core::FatalIOError(entryWhere(d, "max"),
+                               std::string("the box is empty: max < min in ") + "xyz"[a] + " (" +
+                                   std::to_string(s.max[a]) + " < " + std::to_string(s.min[a]) + ")",
+                               d.scope() + "/max");
+  s.fields = readFields(d);
+  return s;
+}
+
 }  // namespace
 
 std::vector<SampleSet> readSampleSets(const core::Dictionary& sampleDict)
 {
-  sampleDict.checkKeys({"lines", "points"});
-  if (!sampleDict.found("lines") && !sampleDict.found("points"))
-    throw core::FatalIOError(sampleDict.where(), "no sample sets: give a 'lines { ... }' or 'points { ... }' dictionary");
+  const char* const groups[] = {"lines", "points", "particles"};
+  sampleDict.checkKeys({groups[0], groups[1], groups[2]});
+  if (!sampleDict.found("lines") && !sampleDict.found("points") && !sampleDict.found("particles"))
+    throw core::FatalIOError(sampleDict.where(),
+                             "no sample sets: give a 'lines { ... }', 'points { ... }' or 'particles { ... }' dictionary");
   std::vector<SampleSet> sets;
-  for (const char* group : {"lines", "points"}) {
+  for (const char* group : groups) {
     if (!sampleDict.found(group)) continue;
     const core::Dictionary& g = sampleDict.subDict(group);
     for (const auto& name : g.keys()) {
@@ -111,11 +134,12 @@ std::vector<SampleSet> readSampleSets(const core::Dictionary& sampleDict)
                                                  other.where.str() + "); each set writes <name>.xy",
                                    std::string(group) + "/" + name);
       const core::Dictionary& d = g.subDict(name);
-      sets.push_back(std::string(group) == "lines" ? readLine(d, name) : readPoints(d, name));
+      const std::string kind = group;
+      sets.push_back(kind == "lines" ? readLine(d, name) : kind == "points" ? readPoints(d, name) : readParticles(d, name));
     }
   }
   if (sets.empty())
-    throw core::FatalIOError(sampleDict.where(), "no sample sets: 'lines' and 'points' are empty");
+    throw core::FatalIOError(sampleDict.where(), "no sample sets: 'lines', 'points' and 'particles' are empty");
   return sets;
 }
 

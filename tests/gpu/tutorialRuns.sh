@@ -3,8 +3,9 @@
 # carried (tests/gpu/prepareDeviceCarry.sh): the full cases of the tutorials named, each with
 # its own Allrun on a copy under /tmp, all at once on the one card (backend cuda; the CPU
 # threads shared out), each cut off after the limit. For each run, $OUT/<run>.tar.gz holds
-# the logs, postProcessing/ and log.* of the tutorial's own scripts, and $OUT/<run>.wall the
-# wall time of its Allrun in seconds and Allrun's exit status.
+# the logs, postProcessing/ (with what the tutorial's scripts sample there, e.g.
+# multiParticle's snapshot slabs), the log.* of the tutorial's own scripts, and log.wall: the wall time of its Allrun
+# in seconds and Allrun's exit status (the device returns at most 8 files: one per run).
 # Usage: tests/gpu/tutorialRuns.sh [-limit S] run...
 #   run: dkt | multiParticle/spheres | multiParticle/rings | <tutorial> (Allrun with no arguments)
 set -uo pipefail
@@ -38,7 +39,7 @@ for run in "$@"; do
         start=$(date +%s.%N)
         timeout "$limit" ./Allrun $args > log.Allrun 2>&1
         rc=$?
-        awk -v a="$start" -v b="$(date +%s.%N)" -v rc=$rc 'BEGIN { printf "%.1f s rc=%d\n", b - a, rc }' > "$out/$name.wall"
+        awk -v a="$start" -v b="$(date +%s.%N)" -v rc=$rc 'BEGIN { printf "%.1f s rc=%d\n", b - a, rc }' > log.wall
         tar czf "$out/$name.tar.gz" $(ls -d log.* */log.* postProcessing */postProcessing 2>/dev/null)
     ) &
     pids+=($!)
@@ -46,6 +47,6 @@ done
 for p in "${pids[@]}"; do wait "$p"; done
 for run in "$@"; do
     name=${run//\//_}
-    echo "== $run: $(cat "$out/$name.wall")"
-    tar xzf "$out/$name.tar.gz" -O --wildcards '*log.Allrun' 2>/dev/null | tail -15
+    echo "== $run: $(tar xzf "$out/$name.tar.gz" -O log.wall 2>/dev/null)"
+    tar xzf "$out/$name.tar.gz" -O log.Allrun 2>/dev/null | tail -15
 done

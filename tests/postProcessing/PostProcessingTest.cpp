@@ -144,6 +144,47 @@ TEST_F(PostProcessing, SampleIsExactForLinearFields)
   EXPECT_EQ(latest.output.find("Time 0:"), std::string::npos);
 }
 
+TEST_F(PostProcessing, SampleParticleSetListsTheParticlesInItsBox)
+{
+  writeSampleDict("particles { slab { min (0 0 0); max (1 1 0.05); fields (U p); }\n"
+                  "            none { min (2 2 2); max (3 3 3); fields (p); } }\n");
+  const Result r = runTool("gcsphSample -case " + caseDir.string() + " -dict system/testSampleDict -time 0.5");
+  ASSERT_EQ(r.rc, 0) << r.output;
+  // No fit for particle sets alone.
+  EXPECT_EQ(r.output.find("B fallbacks"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("sample set 'none'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("no particle in the box"), std::string::npos) << r.output;
+  const io::Table t = io::readTable(caseDir / "postProcessing/sample/0.5/slab.xy");
+  EXPECT_EQ(t.columns, (std::vector<std::string>{"x", "y", "z", "kind", "Ux", "Uy", "Uz", "p"}));
+  // The particles with z <= 0.05, fluid then boundary in file order, by brute force.
+  std::vector<core::Vector> expected;
+  std::vector<int> expectedKind;
+  for (const char* cloud : {"fluid", "boundary"}) {
+    const fs::path dir = caseDir / "0.5/lagrangian" / cloud;
+    const auto x = core::readVectorField(dir / "positions");
+    const auto kind = core::readLabelField(dir / "kind");
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (x[i][2] <= 0.05) {
+        expected.push_back(x[i]);
+        expectedKind.push_back(kind[i]);
+      }
+  }
+  ASSERT_EQ(t.rows.size(), expected.size());
+  ASSERT_GT(expected.size(), 800u); // a fluid layer and the walls' and the symmetry plane's particles
+  int symmetry = 0;
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    const auto& row = t.rows[k];
+    for (int a = 0; a < 3; ++a) EXPECT_EQ(row[a], expected[k][a]) << k;
+    EXPECT_EQ(row[3], expectedKind[k]) << k;
+    symmetry += row[3] == 2;
+    const core::Vector u = linearU(expected[k]);
+    for (int a = 0; a < 3; ++a) EXPECT_NEAR(row[4 + a], u[a], 1e-12) << k;
+    EXPECT_NEAR(row[7], linearP(expected[k]), 1e-10) << k;
+  }
+  EXPECT_GT(symmetry, 0);
+  EXPECT_TRUE(io::readTable(caseDir / "postProcessing/sample/0.5/none.xy").rows.empty());
+}
+
 TEST_F(PostProcessing, SampleErrors)
 {
   const auto expectError = [](const std::string& args, const std::string& fragment) {

@@ -8,6 +8,8 @@
 // a vector field f giving the columns fx fy fz, a scalar f the column f.
 // A point with no particle within the support radius is an error naming the set and the
 // point; with -noSupportAsNaN its values are written as nan and a warning is logged.
+// A `particles` set writes the particles in its box as they are (x y z kind and the
+// fields, no fit), e.g. a slab for a snapshot (tutorials/multiParticle/snapshots).
 #include "SampleInterpolator.hpp"
 
 #include "core/Banner.hpp"
@@ -25,6 +27,7 @@
 #include <cmath>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <sstream>
 
 using namespace gcsph;
@@ -83,13 +86,43 @@ std::string pointText(const core::Vector& x)
   return os.str();
 }
 
+// The rows of a particle set: x y z kind of the particles in its box, then its fields.
+io::Table particleTable(const io::SampleSet& set, const std::vector<std::array<double, 3>>& positions,
+                        const std::vector<double>& kinds, const std::filesystem::path& timeDir,
+                        std::map<std::string, FieldComponents>& cache)
+{
+  std::vector<std::size_t> inside;
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    bool in = true;
+    for (int a = 0; a < 3; ++a) in = in && positions[i][a] >= set.min[a] && positions[i][a] <= set.max[a];
+    if (in) inside.push_back(i);
+  }
+  io::Table t;
+  t.columns = {"x", "y", "z", "kind"};
+  for (std::size_t i : inside) t.rows.push_back({positions[i][0], positions[i][1], positions[i][2], kinds[i]});
+  for (const auto& field : set.fields) {
+    auto it = cache.find(field);
+    if (it == cache.end()) it = cache.emplace(field, readField(timeDir, field)).first;
+    const FieldComponents& fc = it->second;
+    for (std::size_t c = 0; c < fc.names.size(); ++c) {
+      if (fc.values[c].size() != positions.size())
+        throw core::Error("field '" + field + "' of " + timeDir.string() + " has " +
+                          std::to_string(fc.values[c].size()) + " values for " + std::to_string(positions.size()) +
+                          " particles");
+      t.columns.push_back(fc.names[c]);
+      for (std::size_t k = 0; k < inside.size(); ++k) t.rows[k].push_back(fc.values[c][inside[k]]);
+    }
+  }
+  return t;
+}
+
 int sampleTime(const core::CaseDirectory& caseDir, const core::CaseDirectory::Time& time,
                const std::vector<io::SampleSet>& sets, const sph::PeriodicBox<double>& box, double R,
                const parallel::Exec& exec, bool noSupportAsNaN, core::Log& log)
 {
   const std::filesystem::path timeDir = caseDir.timePath(time.name);
   std::vector<std::array<double, 3>> positions;
-  std::vector<double> volumes;
+  std::vector<double> volumes, kinds;
   for (const char* cloud : clouds) {
     const auto store = particles::readCloud<double>(
         timeDir, cloud, std::string(cloud) == "fluid" ? particles::CloudLayout::fluid : particles::CloudLayout::boundary);
@@ -97,20 +130,38 @@ int sampleTime(const core::CaseDirectory& caseDir, const core::CaseDirectory::Ti
     for (Index i = 0; i < v.n; ++i) {
       positions.push_back({v.position[i].x, v.position[i].y, v.position[i].z});
       volumes.push_back(v.mass[i] / v.rho[i]);
+      kinds.push_back(static_cast<double>(v.kind[i]));
     }
   }
-  const sample::SampleInterpolator interpolator(exec, box, R, positions, volumes);
-  std::ostringstream os;
-  os << "Time " << time.name << ": " << positions.size() << " particles, B fallbacks " << interpolator.fallbacks();
-  log.info(os.str());
-  if (interpolator.fallbacks() > 0)
-    log.warning(std::to_string(interpolator.fallbacks()) +
-                " particles have a fallback B (too few or coplanar neighbours): samples near them are not exact "
-                "for linear fields");
+  // The fit only where a line or point set needs it (its neighbour search and B tensors).
+  std::unique_ptr<sample::SampleInterpolator> fit;
+  for (const auto& set : sets)
+    if (set.type != io::SampleSet::Type::particles && !fit) {
+      fit = std::make_unique<sample::SampleInterpolator>(exec, box, R, positions, volumes);
+      std::ostringstream os;
+      os << "Time " << time.name << ": " << positions.size() << " particles, B fallbacks " << fit->fallbacks();
+      log.info(os.str());
+      if (fit->fallbacks() > 0)
+        log.warning(std::to_string(fit->fallbacks()) +
+                    " particles have a fallback B (too few or coplanar neighbours): samples near them are not exact "
+                    "for linear fields");
+    }
+  if (!fit) log.info("Time " + time.name + ": " + std::to_string(positions.size()) + " particles");
 
   std::map<std::string, FieldComponents> cache;
   const std::filesystem::path outDir = caseDir.root() / "postProcessing" / "sample" / time.name;
   for (const auto& set : sets) {
+    const auto file = outDir / (set.name + ".xy");
+    if (set.type == io::SampleSet::Type::particles) {
+      io::Table t = particleTable(set, positions, kinds, timeDir, cache);
+      t.comments.push_back("gcsphSample time " + time.name + " particles " + set.name +
+                           " (kind: 0 fluid, 1 wall, 2 symmetry, 3 solidSurface)");
+      if (t.rows.empty()) log.warning("sample set '" + set.name + "' (" + set.where.str() + "): no particle in the box");
+      io::writeTable(file, t);
+      log.info("    " + set.name + ": " + std::to_string(t.rows.size()) + " particles -> " + file.string());
+      continue;
+    }
+    const sample::SampleInterpolator& interpolator = *fit;
     io::Table t;
     t.comments.push_back("gcsphSample time " + time.name + " " +
                          (set.type == io::SampleSet::Type::line ? "line " : "points ") + set.name);
@@ -150,7 +201,6 @@ int sampleTime(const core::CaseDirectory& caseDir, const core::CaseDirectory::Ti
         }
       }
     }
-    const auto file = outDir / (set.name + ".xy");
     io::writeTable(file, t);
     log.info("    " + set.name + ": " + std::to_string(set.points.size()) + " points -> " + file.string());
   }
@@ -165,7 +215,8 @@ int run(int argc, char* argv[])
   common.threads = true;
   core::CommandLine cl("gcsphSample",
                        "Samples particle fields along the lines and at the points of system/sampleDict by a "
-                       "second-order SPH fit (exact for quadratic fields); writes postProcessing/sample/<time>/<set>.xy (default: the latest time).",
+                       "second-order SPH fit (exact for quadratic fields), and lists the particles in its "
+                       "particle sets' boxes; writes postProcessing/sample/<time>/<set>.xy (default: the latest time).",
                        common);
   core::po::options_description own("gcsphSample options");
   own.add_options()("dict", core::po::value<std::string>()->default_value("system/sampleDict"),
