@@ -4,6 +4,7 @@
 #include "solids/CoupledSolver.hpp"
 
 #include "core/Error.hpp"
+#include "solids/ContactState.hpp"
 #include "solids/SolidSurfaceGuard.hpp"
 #include "solids/SolidSurfaceKinematics.hpp"
 #include "solids/SurfaceTraction.hpp"
@@ -112,6 +113,11 @@ template <class Real> const DemState& CoupledSolver<Real>::contactState() const
 {
   contactStepper();
   return demState_;
+}
+
+template <class Real> bool CoupledSolver<Real>::restoreContact(const std::filesystem::path& timeDir)
+{
+  return restoreContactState(timeDir, contactStepper().scene(), demState_);
 }
 
 template <class Real> void CoupledSolver<Real>::addContact(DemState& state, std::vector<BodyLoads>& loads, double dt)

@@ -74,9 +74,10 @@
 //            DemState then takes the bodies' states, so both agree for the next step.
 // A body that touched nothing in the step moves exactly as without contact, so a scene
 // whose bodies stay apart runs bit for bit as one without the contact block. The scene's
-// gravity is zero here: weight and buoyancy come with the held loads as (28). What a
-// restart loses: the tangential springs and the last two contact evaluations are not in
-// <time>/solids, so a run restarted while bodies touch starts their springs at zero.
+// gravity is zero here: weight and buoyancy come with the held loads as (28). A restart
+// continues bit for bit while bodies touch when restoreContact reads the tangential springs
+// and the last two contact evaluations from <time>/contacts (ContactState.hpp), which the
+// caller writes beside <time>/solids.
 //
 // The initial loads are those of the records (<time>/solids: zero at time 0, as
 // gcsphMeshSolids writes them, which is what a fluid at rest with p = 0 exerts), with (28)
@@ -99,6 +100,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <filesystem>
 #include <optional>
 #include <vector>
 
@@ -159,6 +161,9 @@ public:
   bool hasContact() const { return dem_.has_value(); }
   const DemStepper& contactStepper() const;
   const DemState& contactState() const;
+  // The contact state of <timeDir>/contacts, when the file exists (restoreContactState);
+  // whether it was read. core::Error without contact.
+  bool restoreContact(const std::filesystem::path& timeDir);
 
   const sph::FluidSolver<Real>& fluid() const { return fluid_; }
   const Store& store() const { return fluid_.store(); }

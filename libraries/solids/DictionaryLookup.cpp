@@ -23,4 +23,18 @@ std::string number(double v)
   return os.str();
 }
 
+void addFoamHeader(core::Dictionary& out, std::string_view object, std::string_view timeName)
+{
+  core::Dictionary& header = out.addSubDict("FoamFile");
+  core::DictionaryItem version;  // "2.0" as OpenFOAM writes it
+  version.kind = core::DictionaryItem::Kind::number;
+  version.text = "2.0";
+  version.number = 2.0;
+  header.setItems("version", {version});
+  header.set<std::string>("format", "ascii");
+  header.set<std::string>("class", "dictionary");
+  header.setItems("location", {core::DictionaryItem::makeString(std::string(timeName))});
+  header.set<std::string>("object", std::string(object));
+}
+
 }  // namespace gcsph::solids::detail

@@ -4,6 +4,7 @@
 #include "core/Dictionary.hpp"
 
 #include <string>
+#include <string_view>
 
 namespace gcsph::solids::detail {
 
@@ -13,5 +14,8 @@ std::string scoped(const core::Dictionary& d, const std::string& key);
 const core::SourceLocation& whereOf(const core::Dictionary& d, const std::string& key);
 // v with 10 significant digits, for messages.
 std::string number(double v);
+// The FoamFile header of a file gcsph writes into a time folder (version 2.0, ascii,
+// dictionary, the time as its location).
+void addFoamHeader(core::Dictionary& out, std::string_view object, std::string_view timeName);
 
 }  // namespace gcsph::solids::detail

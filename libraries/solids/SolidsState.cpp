@@ -174,16 +174,7 @@ void writeSolidsState(const std::filesystem::path& file, const std::vector<BodyR
                       std::string_view timeName)
 {
   core::Dictionary out;
-  core::Dictionary& header = out.addSubDict("FoamFile");
-  core::DictionaryItem version;  // "2.0" as OpenFOAM writes it
-  version.kind = core::DictionaryItem::Kind::number;
-  version.text = "2.0";
-  version.number = 2.0;
-  header.setItems("version", {version});
-  header.set<std::string>("format", "ascii");
-  header.set<std::string>("class", "dictionary");
-  header.setItems("location", {core::DictionaryItem::makeString(std::string(timeName))});
-  header.set<std::string>("object", "solids");
+  detail::addFoamHeader(out, "solids", timeName);
 
   core::Dictionary& all = out.addSubDict("bodies");
   for (const BodyRecord& r : bodies) {

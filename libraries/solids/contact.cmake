@@ -16,4 +16,5 @@ list(APPEND GCSPH_SOLIDS_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/ContactSettings.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ContactDictionary.cpp
   ${CMAKE_CURRENT_LIST_DIR}/DemStepper.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/ContactLogRows.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/ContactLogRows.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/ContactState.cpp)

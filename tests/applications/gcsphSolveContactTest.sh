@@ -6,7 +6,7 @@
 # 2), the log names the contact set-up, postProcessing/contacts/0/contacts.dat has its
 # header and rows at the writes' times for the pair, the series' contact force columns are
 # equal and opposite on the two bodies; the same pair spanning a slab between symmetry planes
-# runs stably too; a pure DEM run (no fluid cloud) rebounds a sphere at the set restitution,
+# runs stably too; a restart while they touch continues bit for bit; a pure DEM run (no fluid cloud) rebounds a sphere at the set restitution,
 # writes like a coupled run and restarts; bad contact input (a pair of a material no body
 # has, a key misspelt) is an error naming constant/solidsDict and the line.
 # Usage: gcsphSolveContactTest.sh <bin dir> <source dir>
@@ -32,6 +32,32 @@ fc() { awk '/^#/ { split($0, h, " "); for (i = 2; i in h; ++i) if (h[i] == "Fcy"
 awk -v a="$(fc "$lead")" -v b="$(fc "$trail")" 'BEGIN { d = a + b; if (d < 0) d = -d; exit !(b > 0 && a < 0 && d <= 1e-12 * b) }'
 rc=$?  # before the description's $(...) resets $?
 check "contact forces on the pair equal and opposite (Fcy $(fc "$lead"), $(fc "$trail"))" $rc
+# A restart while the pair touches continues bit for bit (solids/ContactState.hpp: the
+# tangential springs and the last two contact evaluations in <time>/contacts).
+grep -q "^    spring0" "$c/0.0005/contacts" && grep -q "second *trailing" "$c/0.0005/contacts"
+check "<time>/contacts holds the touching pair's spring" $?
+r=$work/restart
+cp -r "$c" "$r"; rm -rf "$r/0.001" "$r/postProcessing" "$r"/log*
+"$dict" "$r/system/controlDict" -entry startFrom -set latestTime > /dev/null
+"$solve" -case "$r" -noBanner > "$r/log" 2>&1; check "restart from 0.0005 with the pair touching" $?
+grep -q "^Contact state (tangential springs, the last two contact evaluations) from .*0.0005/contacts" "$r/log"
+check "the restart logs the contact state it read" $?
+same=0
+for f in solids contacts lagrangian/fluid/positions lagrangian/fluid/U lagrangian/boundary/positions; do
+    cmp -s "$c/0.001/$f" "$r/0.001/$f" || { echo "    0.001/$f differs after the restart"; same=1; }
+done
+check "the restart continues bit for bit (solids, contacts, fluid and boundary at 0.001)" $same
+# Without its contact state the same restart starts the springs at zero and departs.
+rm -rf "$r/0.001" "$r/postProcessing" "$r/0.0005/contacts"
+"$solve" -case "$r" -noBanner > "$r/log.noState" 2>&1 && ! cmp -s "$c/0.001/solids" "$r/0.001/solids"
+check "a restart without <time>/contacts departs from the run (so the check above can fail)" $?
+sed -i 's/^    leading$/    leadin/' "$c/0.0005/contacts"
+cp -r "$c" "$work/badState"; rm -rf "$work/badState/0.001" "$work/badState/postProcessing"
+"$dict" "$work/badState/system/controlDict" -entry startFrom -set latestTime > /dev/null
+"$solve" -case "$work/badState" -noBanner > "$work/badState/log" 2>&1
+[ $? -ne 0 ] && grep -q "0.0005/contacts:[0-9]*.*body 'leadin' where the case's body 0 is 'leading'" "$work/badState/log"
+check "a contact state of other bodies is an error naming the file and line" $?
+
 # The same pair spanning a slab between symmetry planes (the paper's DKT set-up: the ends on
 # the planes, unsampled): 30 steps run (sph/SymmetryBoundary.hpp: without the Shepard means
 # at the layer particles under the prisms' ends the run stopped at step 19).
@@ -77,7 +103,7 @@ DICT
 "$mesh" -case "$d" -noBanner > "$d/log.mesh" 2>&1; check "pure DEM: gcsphMeshSolids" $?
 "$solve" -case "$d" -noBanner > "$d/log" 2>&1; check "pure DEM: gcsphSolve runs without a fluid cloud" $?
 grep -q "^Pure DEM (no fluid cloud at 0): 1 bodies, 4 walls" "$d/log"; check "pure DEM: logged as such" $?
-[ -f "$d/0.012/solids" ] && [ ! -d "$d/0.012/lagrangian" ]; check "pure DEM: time folders hold <time>/solids only" $?
+[ -f "$d/0.012/solids" ] && [ -f "$d/0.012/contacts" ] && [ ! -d "$d/0.012/lagrangian" ]; check "pure DEM: time folders hold <time>/solids and contacts only" $?
 uy=$(awk '!/^#/ { v = $10 } END { print v }' "$d/postProcessing/solids/0/ball.dat")
 awk -v u="${uy:-nan}" 'BEGIN { d = u - 0.05; if (d < 0) d = -d; exit !(d < 0.02 * 0.05) }'
 check "pure DEM: rebound U_y = $uy m/s (e v = 0.05 within 2 %)" $?

@@ -6,6 +6,7 @@
 #include "io/ContactLogWriter.hpp"
 #include "io/SolidsSeriesWriter.hpp"
 #include "solids/ContactLogRows.hpp"
+#include "solids/ContactState.hpp"
 #include "solids/DemStepper.hpp"
 #include "solids/SolidsSeriesRows.hpp"
 
@@ -49,6 +50,9 @@ int runPureDem(const core::CaseDirectory& caseDir, const SolveControl& control, 
   for (const auto& r : records)
     states.push_back(r.body.state);
   solids::DemState state = dem.start(std::move(states), start.value);
+  if (solids::restoreContactState(caseDir.timePath(start.name), dem.scene(), state))
+    log.info("Contact state (tangential springs, the last two contact evaluations) from " +
+             solids::contactStatePath(caseDir.timePath(start.name)).string());
 
   const double dt = control.fluid.dt;
   const long long nSteps = stepsToEnd(control, start.value);
@@ -111,6 +115,7 @@ int runPureDem(const core::CaseDirectory& caseDir, const SolveControl& control, 
       const std::string name = core::timeName(t, control.timePrecision);
       core::TimeFolderWriter writer(caseDir, name);
       solids::writeSolidsState(solids::solidsStatePath(writer.path()), records, name);
+      solids::writeContactState(solids::contactStatePath(writer.path()), dem.scene(), state, name);
       writer.commit();
       for (std::size_t b = 0; b < records.size(); ++b)
         series[b].writeRow(solids::seriesRow(t, records[b]));

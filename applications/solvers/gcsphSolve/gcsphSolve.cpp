@@ -51,6 +51,7 @@
 #include "particles/ParticleSelection.hpp"
 #include "particles/ParticleStore.hpp"
 #include "solids/ContactLogRows.hpp"
+#include "solids/ContactState.hpp"
 #include "solids/CoupledSolver.hpp"
 #include "solids/SolidsSeriesRows.hpp"
 #include "solids/SolidsState.hpp"
@@ -250,6 +251,9 @@ private:
       for (std::size_t b = 0; b < dem.scene().bodies.size(); ++b)
         log_.info("  body '" + dem.scene().bodies[b].name + "': contact shape " +
                   dem.scene().bodies[b].shape->describe());
+      if (coupled_->restoreContact(caseDir_.timePath(start_.name)))
+        log_.info("Contact state (tangential springs, the last two contact evaluations) from " +
+                  solids::contactStatePath(caseDir_.timePath(start_.name)).string());
       contactLog_.emplace(caseDir_.root(), start_.name);
       contactLog_->writeRows(
           solids::contactLogRows(dem.scene(), coupled_->contactState(), start_.value));
@@ -313,6 +317,9 @@ private:
     if (coupled_) {
       bodies = coupled_->records();
       solids::writeSolidsState(solids::solidsStatePath(writer.path()), bodies, name);
+      if (coupled_->hasContact())
+        solids::writeContactState(solids::contactStatePath(writer.path()), coupled_->contactStepper().scene(),
+                                  coupled_->contactState(), name);
     }
     writer.commit();
     for (std::size_t b = 0; b < bodies.size(); ++b)
