@@ -29,12 +29,15 @@ ContactParameters readParameters(const core::Dictionary& d, const ContactParamet
   p.contactTime = required ? d.get<double>("contactTime") : d.getOrDefault("contactTime", base.contactTime);
   p.friction = d.getOrDefault("friction", base.friction);
   p.tangentialStiffnessRatio = d.getOrDefault("tangentialStiffnessRatio", base.tangentialStiffnessRatio);
+  p.rollingFriction = d.getOrDefault("rollingFriction", base.rollingFriction);
   require(d, "restitution", p.restitution, p.restitution > 0.0 && p.restitution <= 1.0,
           "in (0, 1] (the normal rebound speed over the approach speed)");
   require(d, "contactTime", p.contactTime, p.contactTime > 0.0, "positive (seconds a collision lasts)");
   require(d, "friction", p.friction, p.friction >= 0.0, "zero or positive (Coulomb's coefficient)");
   require(d, "tangentialStiffnessRatio", p.tangentialStiffnessRatio,
           p.tangentialStiffnessRatio > 0.0 && p.tangentialStiffnessRatio <= 1.0, "in (0, 1] (k_t / k_n)");
+  require(d, "rollingFriction", p.rollingFriction, p.rollingFriction >= 0.0,
+          "zero or positive (|M_r| <= rollingFriction R F_n)");
   return p;
 }
 
@@ -57,7 +60,7 @@ ContactSettings readContactSettings(const core::Dictionary& contact, const std::
                              "friction 0.3; }",
                              scoped(contact, "default"));
   const core::Dictionary& base = contact.subDict("default");
-  base.checkKeys({"restitution", "contactTime", "friction", "tangentialStiffnessRatio"});
+  base.checkKeys({"restitution", "contactTime", "friction", "tangentialStiffnessRatio", "rollingFriction"});
   const ContactParameters defaults = readParameters(base, ContactParameters{}, true);
   s.table.assign(n * n, defaults);
 
@@ -87,7 +90,7 @@ ContactSettings readContactSettings(const core::Dictionary& contact, const std::
                                    "' must be a dictionary { materials (a b); restitution ...; }",
                                scoped(pairs, name));
     const core::Dictionary& p = pairs.subDict(name);
-    p.checkKeys({"materials", "restitution", "contactTime", "friction", "tangentialStiffnessRatio"});
+    p.checkKeys({"materials", "restitution", "contactTime", "friction", "tangentialStiffnessRatio", "rollingFriction"});
     const auto materials = p.get<std::vector<std::string>>("materials");
     if (materials.size() != 2)
       throw core::FatalIOError(whereOf(p, "materials"),

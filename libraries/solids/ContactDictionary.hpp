@@ -10,6 +10,7 @@
 //           contactTime  1e-4;           // required, t_c [s] > 0
 //           friction     0.3;            // optional, mu >= 0, default 0
 //           tangentialStiffnessRatio 0.2857;  // optional, k_t/k_n in (0, 1], default 2/7
+//           rollingFriction 0.01;        // optional, mu_r >= 0, default 0 (ContactLaw.hpp, Rolling)
 //       }
 //       pairs                            // optional: overrides for pairs of materials
 //       {

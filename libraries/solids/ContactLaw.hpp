@@ -56,7 +56,19 @@
 //   if |F_t| > mu max(F_n, 0): F_t scaled to mu max(F_n, 0), xi = -(F_t + c_t v_t) / k_t,
 // so a sliding contact carries exactly mu F_n against its slip. xi lives as long as the
 // contact (ContactHistory.hpp), across sub-steps and fluid steps, and starts from zero at a
-// new touch. Host code, double.
+// new touch.
+//
+// Rolling (optional: rollingFriction mu_r > 0): the same spring-slider on the relative
+// rotation, the elastic-plastic spring-dashpot model of Ai et al. (2011, Powder Technol.
+// 206, 269), with omega_r the tangential part of w_b - w_a (w_a = 0 for a wall):
+//   theta_r <- theta_r projected as xi is + omega_r h,
+//   M_r = -k_r theta_r - c_r omega_r,   k_r = k_t R^2, c_r = c_t R^2,
+//   capped at |M_r| <= mu_r R max(F_n, 0),
+// on the second body (minus that on the first), R = R_a R_b / (R_a + R_b) with R_i the
+// distance from body i's centre to the contact point (a wall: R = R_b). A sphere rolling on
+// a floor decelerates at (5/7) mu_r g and then stays at rest (the spring holds what the
+// constant-torque model would flip back and forth); tests/solids/DemFrictionTest. Host
+// code, double.
 #include <Eigen/Core>
 
 namespace gcsph::solids {

@@ -21,6 +21,8 @@ struct ContactParameters {
   // k_t / k_n in (0, 1]; the tangential dashpot is c_t = (k_t / k_n) c_n. 2/7 makes the
   // tangential oscillation of a sphere's contact as long and as damped as the normal one.
   double tangentialStiffnessRatio = 2.0 / 7.0;
+  // mu_r >= 0: rolling friction, |M_r| <= mu_r R F_n (ContactLaw.hpp, Rolling); 0: none.
+  double rollingFriction = 0.0;
 };
 
 struct ContactSettings {

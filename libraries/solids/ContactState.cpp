@@ -84,6 +84,8 @@ void writeContactState(const std::filesystem::path& file, const DemScene& scene,
     d.setItems("features", {core::DictionaryItem::makeList({core::DictionaryItem::makeNumber(key.featureA),
                                                             core::DictionaryItem::makeNumber(key.featureB)})});
     d.setItems("spring", vectorItems(e.spring, "spring " + std::to_string(k)));
+    if (e.rolling != Eigen::Vector3d::Zero())
+      d.setItems("rolling", vectorItems(e.rolling, "rolling spring " + std::to_string(k)));
   }
   out.write(file);
 }
@@ -131,7 +133,7 @@ void readContactState(const std::filesystem::path& file, const DemScene& scene, 
   const core::Dictionary& springs = dict.subDict("springs");
   for (const std::string& s : springs.keys()) {
     const core::Dictionary& d = springs.subDict(s);
-    d.checkKeys({"first", "wall", "second", "features", "spring"});
+    d.checkKeys({"first", "wall", "second", "features", "spring", "rolling"});
     ContactHistoryEntry e;
     if (d.found("first") == d.found("wall"))
       throw core::FatalIOError(d.where(), "contact state: spring '" + s + "' needs one of `first` (a body) or `wall`",
@@ -156,6 +158,8 @@ void readContactState(const std::filesystem::path& file, const DemScene& scene, 
     e.key.featureA = static_cast<int>(features[0]);
     e.key.featureB = static_cast<int>(features[1]);
     e.spring = readVector(d, "spring");
+    if (d.found("rolling"))
+      e.rolling = readVector(d, "rolling");
     for (const ContactHistoryEntry& other : history)
       if (other.key == e.key)
         throw core::FatalIOError(d.where(), "contact state: spring '" + s + "' is of a contact already given",

@@ -13,12 +13,12 @@
 //   }
 //   springs                             // one per touching contact, in key order
 //   {
-//       spring0 { first leading; second trailing; features (3 5); spring (x y z); }
+//       spring0 { first leading; second trailing; features (3 5); spring (x y z); rolling (x y z); }
 //       spring1 { wall yMin; second trailing; features (0 2); spring (x y z); }
 //   }
 //
 // (`first` a body, or `wall` a domain face; features: ContactGeometry's featureA,
-// featureB). Numbers in the shortest form that reads back to the same double.
+// featureB; rolling: the rolling spring theta_r, only where it is not zero). Numbers in the shortest form that reads back to the same double.
 //
 // The reader checks the file against the scene and throws core::FatalIOError naming the
 // file and line: a body of the scene missing or one it does not have, bodies out of order,

@@ -271,14 +271,32 @@ void DemStepper::evaluate(DemState& state, double h, bool accumulate)
             tangentialForce(spring, g.normal, vt, r.tangentialStiffness, p.tangentialStiffnessRatio * share.damping,
                             p.friction * std::max(r.normalForce, 0.0), accumulate ? h : 0.0);
         r.spring = spring;
-        next.push_back({key, spring});
+        Eigen::Vector3d rolling =
+            (old != state.history.end() && old->key == key) ? old->rolling : Eigen::Vector3d::Zero();
+        if (p.rollingFriction > 0.0) {
+          // Rolling friction (ContactLaw.hpp, Rolling): the spring-slider of the tangential
+          // law on the relative rolling rotation, k_r = k_t R^2, c_r = c_t R^2, capped at
+          // mu_r R F_n; R = R_a R_b / (R_a + R_b) of the centres' distances to the point.
+          const double rb = (g.point - state.bodies[second].position).norm();
+          const double ra = wall ? infinity : (g.point - state.bodies[first].position).norm();
+          const double R = wall ? rb : ra * rb / (ra + rb);
+          const Eigen::Vector3d omega = angularVelocity_[second] - (wall ? Eigen::Vector3d::Zero().eval()
+                                                                         : angularVelocity_[first]);
+          const Eigen::Vector3d roll = omega - omega.dot(g.normal) * g.normal;
+          r.rollingStiffness = r.tangentialStiffness * R * R;
+          r.rollingMoment = tangentialForce(rolling, g.normal, roll, r.rollingStiffness,
+                                            p.tangentialStiffnessRatio * share.damping * R * R,
+                                            p.rollingFriction * R * std::max(r.normalForce, 0.0), accumulate ? h : 0.0);
+          r.rolling = rolling;
+        }
+        next.push_back({key, spring, rolling});
       }
       const Eigen::Vector3d f = r.normalForce * g.normal + r.tangentialForce;
       state.contact[second].force += f;
-      state.contact[second].moment += (g.point - state.bodies[second].position).cross(f);
+      state.contact[second].moment += (g.point - state.bodies[second].position).cross(f) + r.rollingMoment;
       if (!wall) {
         state.contact[first].force -= f;
-        state.contact[first].moment -= (g.point - state.bodies[first].position).cross(f);
+        state.contact[first].moment -= (g.point - state.bodies[first].position).cross(f) + r.rollingMoment;
       }
       // Records keep the contact, not its manifold.
       r.geometry.normal = g.normal;
@@ -426,7 +444,7 @@ DemEnergy DemStepper::energy(const DemState& state) const
   for (const ContactRecord& r : state.contacts)
     if (r.geometry.depth > 0.0)
       e.elastic += 0.5 * r.stiffness * r.geometry.depth * r.geometry.depth +
-                   0.5 * r.tangentialStiffness * r.spring.squaredNorm();
+                   0.5 * r.tangentialStiffness * r.spring.squaredNorm() + 0.5 * r.rollingStiffness * r.rolling.squaredNorm();
   return e;
 }
 

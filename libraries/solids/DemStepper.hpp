@@ -109,6 +109,9 @@ struct ContactRecord {
   Eigen::Vector3d spring = Eigen::Vector3d::Zero(); // xi
   double stiffness = 0.0;                           // w k, w k_t: this contact's share
   double tangentialStiffness = 0.0;                 // of the pair's (ContactLaw.hpp)
+  Eigen::Vector3d rollingMoment = Eigen::Vector3d::Zero(); // M_r on the second body (rolling friction)
+  Eigen::Vector3d rolling = Eigen::Vector3d::Zero();       // theta_r
+  double rollingStiffness = 0.0;                           // k_r of this contact
 
   bool withWall() const { return first < 0; }
   int wall() const { return -1 - first; }
@@ -130,7 +133,8 @@ struct DemState {
 };
 
 // Kinetic energy of the free bodies, their potential energy in the scene's gravity
-// (-m g . x), and the energy in the contacts' springs (k delta^2 / 2 + k_t |xi|^2 / 2).
+// (-m g . x), and the energy in the contacts' springs (k delta^2 / 2 + k_t |xi|^2 / 2 +
+// k_r |theta_r|^2 / 2).
 struct DemEnergy {
   double kinetic = 0.0;
   double potential = 0.0;

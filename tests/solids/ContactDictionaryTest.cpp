@@ -54,7 +54,7 @@ TEST(ContactDictionary, DefaultsAndPairOverrides)
                         "    pairs\n"
                         "    {\n"
                         "        glassOnSteel { materials (steel glass); restitution 0.5; }\n"
-                        "        steelOnWall  { materials (steel wall); friction 0.1; contactTime 2e-4; }\n"
+                        "        steelOnWall  { materials (steel wall); friction 0.1; contactTime 2e-4; rollingFriction 0.01; }\n"
                         "    }\n"
                         "    substepsPerContactTime 40;\n"));
   const ContactSettings& c = s.contact;
@@ -70,6 +70,7 @@ TEST(ContactDictionary, DefaultsAndPairOverrides)
     EXPECT_EQ(p.contactTime, 1e-4);
     EXPECT_EQ(p.friction, 0.3);
     EXPECT_DOUBLE_EQ(p.tangentialStiffnessRatio, 2.0 / 7.0);
+    EXPECT_EQ(p.rollingFriction, 0.0);
   }
   // Overrides, both ways round, the rest from the defaults.
   for (const ContactParameters* p : {&c.parameters(glass, steel), &c.parameters(steel, glass)}) {
@@ -78,6 +79,7 @@ TEST(ContactDictionary, DefaultsAndPairOverrides)
     EXPECT_EQ(p->contactTime, 1e-4);
   }
   EXPECT_EQ(c.parameters(wall, steel).friction, 0.1);
+  EXPECT_EQ(c.parameters(wall, steel).rollingFriction, 0.01);
   EXPECT_EQ(c.parameters(steel, wall).contactTime, 2e-4);
   EXPECT_EQ(c.parameters(steel, wall).restitution, 0.9);
   EXPECT_EQ(c.substepsPerContactTime, 40);
@@ -112,6 +114,8 @@ TEST(ContactDictionary, BadInputNamesTheFileAndLine)
               "contactTime = -1 must be positive");
   expectError(withContact("    default { restitution 0.5; contactTime 1e-4; friction -0.1; }\n"), 10,
               "friction = -0.1");
+  expectError(withContact("    default { restitution 0.5; contactTime 1e-4; rollingFriction -1; }\n"), 10,
+              "rollingFriction = -1 must be zero or positive");
   expectError(withContact(ok + "    substepsPerContactTime 0;\n"), 11, "at least 1");
   expectError(withContact(ok + "    meshSphereSpacing 0;\n"), 11, "meshSphereSpacing = 0");
   expectError(withContact(ok + "    sub 3;\n"), 11, "sub");

@@ -1,7 +1,7 @@
 // <time>/contacts (libraries/solids ContactState.hpp): a DEM run restarted from the bodies'
 // states and the contact state it wrote continues bit for bit while a body touches (a cube
 // sticking on an incline, its tangential spring holding m g sin a, and a sphere resting on
-// it), where a restart without it (springs at zero, no previous loads) departs; the reader's
+// it, held by rolling friction), where a restart without it (springs at zero, no previous loads) departs; the reader's
 // errors name the file and line.
 #include "DemSceneSupport.hpp"
 #include "core/Error.hpp"
@@ -27,7 +27,9 @@ constexpr double side = 1e-2, radius = 3e-3;
 DemScene inclineScene()
 {
   DemScene scene;
-  scene.contact = ContactSettings::uniform(ContactParameters{0.5, 1e-3, 0.3});
+  ContactParameters p{0.5, 1e-3, 0.3};
+  p.rollingFriction = 0.02; // the ball's rolling spring holds it on the cube
+  scene.contact = ContactSettings::uniform(p);
   const double a = 10.0 * std::numbers::pi / 180.0;
   scene.gravity = 9.81 * Vector3d(std::sin(a), -std::cos(a), 0);
   scene.walls = contactWalls(test::boxWithWalls({-1, 0, -1}, {1, 1, 1}, {2}));
@@ -67,10 +69,13 @@ TEST(ContactState, RestartWhileTouchingContinuesBitForBit)
   DemState s = dem.start(start());
   dem.advance(s, 0.03);
   ASSERT_GE(s.history.size(), 2u) << "the cube on the floor and the ball on the cube touch";
-  bool loaded = false;
-  for (const auto& h : s.history)
+  bool loaded = false, rolling = false;
+  for (const auto& h : s.history) {
     loaded = loaded || h.spring.norm() > 0.0;
+    rolling = rolling || h.rolling.norm() > 0.0;
+  }
   ASSERT_TRUE(loaded) << "the springs hold the bodies on the slope";
+  ASSERT_TRUE(rolling) << "and the rolling springs";
   const fs::path dir = scratch("restart");
   writeContactState(contactStatePath(dir), scene, s, "0.03");
 
@@ -83,6 +88,7 @@ TEST(ContactState, RestartWhileTouchingContinuesBitForBit)
   for (std::size_t k = 0; k < s.history.size(); ++k) {
     EXPECT_EQ(r.history[k].key, s.history[k].key);
     EXPECT_EQ(r.history[k].spring, s.history[k].spring) << k;
+    EXPECT_EQ(r.history[k].rolling, s.history[k].rolling) << k;
   }
   EXPECT_EQ(r.previousSubstep, s.previousSubstep);
 

@@ -6,7 +6,9 @@
 //    further (the tangential spring holds m g sin a) and comes to rest;
 //  - a sphere at a = 10 degrees rolls without slipping (tan a < 7 mu / 2): acceleration
 //    (5/7) g sin a, within 1 %;
-//  - a floor that slides (a movingWall) drags a cube at mu g until it rides along.
+//  - a floor that slides (a movingWall) drags a cube at mu g until it rides along;
+//  - rolling friction (ContactLaw.hpp, Rolling): a sphere rolling on a level floor slows at
+//    (5/7) mu_r g within 1 %, stops and stays put; without it, it rolls on.
 #include "DemSceneSupport.hpp"
 #include "geometry/PolyhedronBuilders.hpp"
 #include "geometry/Sphere.hpp"
@@ -123,6 +125,60 @@ TEST(DemFriction, MovingFloorDragsTheCubeAlong)
   dem.advance(s, 0.2); // U / (mu g) = 0.068 s to catch up
   EXPECT_NEAR(s.bodies[0].velocity.x(), U, 1e-6);
   EXPECT_NEAR(s.bodies[0].velocity.z(), 0.0, 1e-12);
+}
+
+// A sphere rolling at v0 on a level floor with rolling friction mu_r: M_r = mu_r R m g
+// against the roll, friction keeping it from slipping, so m a = F_t, I alpha = R F_t + M_r,
+// a = -R alpha: a = -mu_r g / (1 + I / (m R^2)) = -(5/7) mu_r g.
+struct Rolling {
+  double acceleration = 0.0; // mean dv/dt over [0.02, 0.1] s
+  double vStop = 0.0;        // |v| at 0.3 s
+  double creep = 0.0;        // |x(0.5) - x(0.3)|
+};
+
+Rolling rollOnFloor(double rollingFriction)
+{
+  const double r = 5e-3, v0 = 0.05;
+  ContactParameters p{e, tc, mu};
+  p.rollingFriction = rollingFriction;
+  DemScene scene;
+  scene.contact = ContactSettings::uniform(p);
+  scene.gravity = Vector3d(0, -g, 0);
+  scene.walls = contactWalls(test::boxWithWalls({-1, 0, -1}, {1, 1, 1}, {2}));
+  scene.bodies = {test::demBody("ball", geometry::Sphere({0, 0, 0}, r), 2500)};
+  DemStepper dem(scene);
+  RigidBodyState start = test::at({0, r, 0}, Eigen::Quaterniond::Identity(), {v0, 0, 0});
+  start.angularVelocity = Vector3d(0, 0, -v0 / r); // rolling, not slipping
+  DemState s = dem.start({start});
+  Rolling out;
+  dem.advance(s, 0.02);
+  const double v1 = s.bodies[0].velocity.x();
+  dem.advance(s, 0.08);
+  out.acceleration = (s.bodies[0].velocity.x() - v1) / 0.08;
+  dem.advance(s, 0.2);
+  out.vStop = s.bodies[0].velocity.norm();
+  const double x = s.bodies[0].position.x();
+  dem.advance(s, 0.2);
+  out.creep = std::abs(s.bodies[0].position.x() - x);
+  return out;
+}
+
+TEST(DemFriction, RollingFrictionStopsARollingSphere)
+{
+  const double rollingFriction = 0.05, expected = -5.0 / 7.0 * rollingFriction * g; // stops after 0.14 s
+  const Rolling with = rollOnFloor(rollingFriction);
+  std::printf("sphere rolling with mu_r = %.3g: acceleration %.6g m/s^2, -(5/7) mu_r g = %.6g (%.3g %%); |v| %.3g m/s "
+              "at 0.3 s, creep %.3g m over the next 0.2 s\n",
+              rollingFriction, with.acceleration, expected, 100 * (with.acceleration / expected - 1), with.vStop,
+              with.creep);
+  EXPECT_NEAR(with.acceleration / expected, 1.0, 0.01);
+  EXPECT_LT(with.vStop, 1e-5);
+  EXPECT_LT(with.creep, 1e-7);
+  const Rolling without = rollOnFloor(0.0);
+  std::printf("sphere rolling without rolling friction: acceleration %.3g m/s^2, |v| %.6g m/s at 0.3 s\n",
+              without.acceleration, without.vStop);
+  EXPECT_LT(std::abs(without.acceleration), 1e-3 * std::abs(expected));
+  EXPECT_NEAR(without.vStop, 0.05, 1e-4);
 }
 
 } // namespace
