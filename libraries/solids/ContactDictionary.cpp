@@ -25,14 +25,40 @@ void require(const core::Dictionary& d, const std::string& key, double value, bo
 ContactParameters readParameters(const core::Dictionary& d, const ContactParameters& base, bool required)
 {
   ContactParameters p = base;
+  p.hertz = d.getEnumOrDefault("model", {"linear", "hertz"}, base.hertz ? "hertz" : "linear") == "hertz";
   p.restitution = required ? d.get<double>("restitution") : d.getOrDefault("restitution", base.restitution);
-  p.contactTime = required ? d.get<double>("contactTime") : d.getOrDefault("contactTime", base.contactTime);
+  if (p.hertz) {
+    // Hertz: E, nu and the impact speed instead of t_c (ContactLaw.hpp, Hertz).
+    if (d.found("contactTime"))
+      throw core::FatalIOError(whereOf(d, "contactTime"),
+                               "contact: contactTime is for the linear model; Hertz's contact time follows from "
+                               "youngsModulus, poissonRatio, the bodies and impactSpeed",
+                               scoped(d, "contactTime"));
+    const bool fresh = !base.hertz; // a pair that switches to Hertz gives all of its own
+    p.youngsModulus = fresh ? d.get<double>("youngsModulus") : d.getOrDefault("youngsModulus", base.youngsModulus);
+    p.poissonRatio = d.getOrDefault("poissonRatio", base.poissonRatio);
+    p.impactSpeed = fresh ? d.get<double>("impactSpeed") : d.getOrDefault("impactSpeed", base.impactSpeed);
+    require(d, "youngsModulus", p.youngsModulus, p.youngsModulus > 0.0 && std::isfinite(p.youngsModulus),
+            "positive (Young's modulus in Pa)");
+    require(d, "poissonRatio", p.poissonRatio, p.poissonRatio >= 0.0 && p.poissonRatio < 0.5, "in [0, 0.5)");
+    require(d, "impactSpeed", p.impactSpeed, p.impactSpeed > 0.0 && std::isfinite(p.impactSpeed),
+            "positive (the fastest impact in m/s: it sets the sub-step)");
+  } else {
+    for (const char* key : {"youngsModulus", "poissonRatio", "impactSpeed"})
+      if (d.found(key))
+        throw core::FatalIOError(whereOf(d, key),
+                                 std::string("contact: ") + key + " is for the Hertz model: give model hertz; too",
+                                 scoped(d, key));
+    p.contactTime = required || base.hertz ? d.get<double>("contactTime")
+                                           : d.getOrDefault("contactTime", base.contactTime);
+  }
   p.friction = d.getOrDefault("friction", base.friction);
   p.tangentialStiffnessRatio = d.getOrDefault("tangentialStiffnessRatio", base.tangentialStiffnessRatio);
   p.rollingFriction = d.getOrDefault("rollingFriction", base.rollingFriction);
   require(d, "restitution", p.restitution, p.restitution > 0.0 && p.restitution <= 1.0,
           "in (0, 1] (the normal rebound speed over the approach speed)");
-  require(d, "contactTime", p.contactTime, p.contactTime > 0.0, "positive (seconds a collision lasts)");
+  if (!p.hertz)
+    require(d, "contactTime", p.contactTime, p.contactTime > 0.0, "positive (seconds a collision lasts)");
   require(d, "friction", p.friction, p.friction >= 0.0, "zero or positive (Coulomb's coefficient)");
   require(d, "tangentialStiffnessRatio", p.tangentialStiffnessRatio,
           p.tangentialStiffnessRatio > 0.0 && p.tangentialStiffnessRatio <= 1.0, "in (0, 1] (k_t / k_n)");
@@ -60,7 +86,8 @@ ContactSettings readContactSettings(const core::Dictionary& contact, const std::
                              "friction 0.3; }",
                              scoped(contact, "default"));
   const core::Dictionary& base = contact.subDict("default");
-  base.checkKeys({"restitution", "contactTime", "friction", "tangentialStiffnessRatio", "rollingFriction"});
+  base.checkKeys({"model", "restitution", "contactTime", "youngsModulus", "poissonRatio", "impactSpeed", "friction",
+                  "tangentialStiffnessRatio", "rollingFriction"});
   const ContactParameters defaults = readParameters(base, ContactParameters{}, true);
   s.table.assign(n * n, defaults);
 
@@ -90,7 +117,8 @@ ContactSettings readContactSettings(const core::Dictionary& contact, const std::
                                    "' must be a dictionary { materials (a b); restitution ...; }",
                                scoped(pairs, name));
     const core::Dictionary& p = pairs.subDict(name);
-    p.checkKeys({"materials", "restitution", "contactTime", "friction", "tangentialStiffnessRatio", "rollingFriction"});
+    p.checkKeys({"materials", "model", "restitution", "contactTime", "youngsModulus", "poissonRatio", "impactSpeed",
+                 "friction", "tangentialStiffnessRatio", "rollingFriction"});
     const auto materials = p.get<std::vector<std::string>>("materials");
     if (materials.size() != 2)
       throw core::FatalIOError(whereOf(p, "materials"),

@@ -11,6 +11,11 @@
 //           friction     0.3;            // optional, mu >= 0, default 0
 //           tangentialStiffnessRatio 0.2857;  // optional, k_t/k_n in (0, 1], default 2/7
 //           rollingFriction 0.01;        // optional, mu_r >= 0, default 0 (ContactLaw.hpp, Rolling)
+//           model        linear;         // optional, linear | hertz (ContactLaw.hpp, Hertz); hertz
+//                                        // takes, instead of contactTime:
+//           youngsModulus 1e7;           //   required, E [Pa] > 0
+//           poissonRatio  0.3;           //   optional, nu in [0, 0.5), default 0.3
+//           impactSpeed   0.1;           //   required, v [m/s] > 0: sets the sub-step
 //       }
 //       pairs                            // optional: overrides for pairs of materials
 //       {

@@ -58,6 +58,25 @@
 // contact (ContactHistory.hpp), across sub-steps and fluid steps, and starts from zero at a
 // new touch.
 //
+// Hertz (model hertz): F_n = k_h delta^(3/2) + c_h delta^(1/4) d(delta)/dt, the elastic
+// force of two smooth elastic bodies (Hertz 1882) with the damping of Tsuji et al. (1992),
+//   k_h = (4/3) E* sqrt(R*),   c_h = alpha(e) sqrt(m* k_h),
+//   E* = E / (2 (1 - nu^2)) (both surfaces of the pair's E and nu),
+//   R* = R_a R_b / (R_a + R_b) (a wall: R* = R_b; R: a sphere's radius, another shape's
+//        bounding radius, an approximation: Hertz's law is for smooth curved surfaces).
+// With x = delta / L and tau = t / T for the impact's scales, m* x'' + ... becomes
+// x'' + alpha x^(1/4) x' + x^(3/2) = 0 whatever the speed: the restitution depends on
+// alpha alone, and hertzDampingRatio solves that ODE for the alpha of a given e (RK4,
+// bisection, once per pair of materials). The collision lasts
+//   t_c = 2.868 (m*^2 / (R* E*^2 v))^(1/5)
+// undamped at impact speed v (a little longer with damping), which sets the sub-step from
+// the pair's impactSpeed (DemStepper.hpp): a faster impact is shorter as v^(-1/5) (ten
+// times faster: 0.63 t_c, 13 sub-steps instead of 20). The sub-step mean of the law has the
+// closed forms of delta(s)^(5/2) and delta(s)^(5/4); the tangential spring and dashpot are
+// kappa times the normal ones at the current overlap (k_t = kappa (3/2) k_h delta^(1/2),
+// c_t = kappa c_h delta^(1/4)); the spring energy is (2/5) k_h delta^(5/2). A body at rest
+// on a wall under a load F sits (F / k_h)^(2/3) deep.
+//
 // Rolling (optional: rollingFriction mu_r > 0): the same spring-slider on the relative
 // rotation, the elastic-plastic spring-dashpot model of Ai et al. (2011, Powder Technol.
 // 206, 269), with omega_r the tangential part of w_b - w_a (w_a = 0 for a wall):
@@ -73,9 +92,13 @@
 
 namespace gcsph::solids {
 
+// The normal law's form: linear (above) or Hertz's (below, "Hertz").
+enum class NormalModel { linear, hertz };
+
 struct NormalLaw {
-  double stiffness = 0.0; // k [N/m]
-  double damping = 0.0;   // c [N s/m]
+  NormalModel model = NormalModel::linear;
+  double stiffness = 0.0; // linear: k [N/m]; hertz: k_h [N/m^1.5] of k_h delta^1.5
+  double damping = 0.0;   // linear: c [N s/m]; hertz: c_h [N s/m^1.25] of c_h delta^0.25 delta'
 };
 
 // m_a m_b / (m_a + m_b); an infinite mass (a wall, a body contact does not move) gives the
@@ -86,8 +109,30 @@ double effectiveMass(double ma, double mb);
 // core::Error naming the value otherwise.
 NormalLaw linearSpringDashpot(double restitution, double contactTime, double effectiveMass);
 
-// The mean over [-h/2, h/2] of k delta(s) + c delta' where delta(s) = depth + depthRate s
-// > 0, zero elsewhere (see above). h > 0.
+// alpha of Hertz's damping for the restitution e in (0, 1] (see Hertz above; 0 for e = 1).
+// core::Error naming e otherwise.
+double hertzDampingRatio(double restitution);
+
+// k_h and c_h of Hertz's law from alpha (hertzDampingRatio), E* > 0, R* > 0 and m* > 0.
+NormalLaw hertzSpringDashpot(double dampingRatio, double effectiveModulus, double effectiveRadius,
+                             double effectiveMass);
+
+// E* of two surfaces of Young's modulus E and Poisson ratio nu: E / (2 (1 - nu^2)).
+double hertzEffectiveModulus(double youngsModulus, double poissonRatio);
+
+// The undamped Hertz contact time at impact speed v > 0 (see above).
+double hertzContactTime(double effectiveModulus, double effectiveRadius, double effectiveMass, double speed);
+
+// The spring's stiffness dF/d(delta) at the overlap (linear: k; hertz: (3/2) k_h delta^(1/2)),
+// the dashpot's coefficient there (c; c_h delta^(1/4)) and the spring's energy
+// (k delta^2 / 2; (2/5) k_h delta^(5/2)); zero for delta <= 0 (hertz).
+double normalStiffness(const NormalLaw& law, double depth);
+double normalDamping(const NormalLaw& law, double depth);
+double normalEnergy(const NormalLaw& law, double depth);
+
+// The mean over [-h/2, h/2] of k delta(s) + c delta' (hertz: k_h delta(s)^(3/2) +
+// c_h delta(s)^(1/4) delta') where delta(s) = depth + depthRate s > 0, zero elsewhere (see
+// above). h > 0.
 double meanNormalForce(const NormalLaw& law, double depth, double depthRate, double h);
 
 // The tangential force of a contact with unit normal n and tangential relative velocity

@@ -16,13 +16,19 @@ inline constexpr const char* wallMaterial = "wall";
 // One pair of materials.
 struct ContactParameters {
   double restitution = 0.9;  // e in (0, 1]: normal rebound speed / approach speed
-  double contactTime = 1e-4; // t_c > 0 [s]: how long a collision lasts (the normal half period)
+  double contactTime = 1e-4; // t_c > 0 [s]: how long a collision lasts (the normal half period; linear)
   double friction = 0.0;     // mu >= 0: Coulomb's |F_t| <= mu F_n
   // k_t / k_n in (0, 1]; the tangential dashpot is c_t = (k_t / k_n) c_n. 2/7 makes the
   // tangential oscillation of a sphere's contact as long and as damped as the normal one.
   double tangentialStiffnessRatio = 2.0 / 7.0;
   // mu_r >= 0: rolling friction, |M_r| <= mu_r R F_n (ContactLaw.hpp, Rolling); 0: none.
   double rollingFriction = 0.0;
+  // The normal law (ContactLaw.hpp): linear from e and t_c, or Hertz's from e, E, nu; a
+  // Hertz pair's sub-step follows from its contact time at impactSpeed.
+  bool hertz = false;
+  double youngsModulus = 0.0;  // E > 0 [Pa] (hertz)
+  double poissonRatio = 0.3;   // nu in [0, 0.5) (hertz)
+  double impactSpeed = 0.0;    // v > 0 [m/s]: the fastest impact the sub-step resolves (hertz)
 };
 
 struct ContactSettings {

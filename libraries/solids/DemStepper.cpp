@@ -117,19 +117,48 @@ DemStepper::DemStepper(DemScene scene) : scene_(std::move(scene))
       throw core::Error(who + "the inertia tensor is not symmetric positive definite");
     inertiaInverse_[i] = b.inertiaBody.inverse();
   }
+  // Hertz: R per body (a sphere's radius, else the bounding radius) and alpha per pair.
+  hertzRadius_.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    hertzRadius_[i] = scene_.bodies[i].shape->kind() == ContactShapeKind::sphere ? scene_.bodies[i].shape->radius()
+                                                                                 : scene_.bodies[i].shape->boundingRadius();
+  hertzAlpha_.assign(scene_.contact.table.size(), 0.0);
+  for (std::size_t k = 0; k < scene_.contact.table.size(); ++k)
+    if (contact && scene_.contact.table[k].hertz)
+      hertzAlpha_[k] = (k % materials >= k / materials) // each pair once: the table is symmetric
+                           ? hertzDampingRatio(scene_.contact.table[k].restitution)
+                           : hertzAlpha_[(k % materials) * materials + k / materials];
+  // Per material: the lightest and the smallest body that moves by contact (the shortest
+  // Hertz contact time of the material's pairs is theirs: t_c grows with m* and R*).
+  std::vector<double> lightest(materials, infinity), smallest(materials, infinity);
+  for (std::size_t i = 0; i < n; ++i)
+    if (movesByContact(scene_.bodies[i])) {
+      lightest[scene_.bodies[i].material] = std::min(lightest[scene_.bodies[i].material], scene_.bodies[i].mass);
+      smallest[scene_.bodies[i].material] = std::min(smallest[scene_.bodies[i].material], hertzRadius_[i]);
+    }
   // The longest sub-step: the shortest contact time among the pairs of materials that can
   // meet (two bodies of which one moves by contact, or such a body and a wall).
   substep_ = infinity;
   if (contact) {
     const auto consider = [&](int a, int b) {
-      substep_ =
-          std::min(substep_, scene_.contact.parameters(a, b).contactTime / scene_.contact.substepsPerContactTime);
+      const ContactParameters& p = scene_.contact.parameters(a, b);
+      double tc = p.contactTime;
+      if (p.hertz) {
+        // b the moving body's material; a a wall's (or another body's: the lightest of each).
+        const bool wall = a == wallMaterial_;
+        const double m = wall ? lightest[b] : effectiveMass(lightest[a], lightest[b]);
+        const double R = wall ? smallest[b] : smallest[a] * smallest[b] / (smallest[a] + smallest[b]);
+        if (!std::isfinite(m) || !std::isfinite(R))
+          return; // no such body moves by contact
+        tc = hertzContactTime(hertzEffectiveModulus(p.youngsModulus, p.poissonRatio), R, m, p.impactSpeed);
+      }
+      substep_ = std::min(substep_, tc / scene_.contact.substepsPerContactTime);
     };
     for (std::size_t i = 0; i < n; ++i) {
       if (!movesByContact(scene_.bodies[i]))
         continue;
       if (!scene_.walls.empty())
-        consider(scene_.bodies[i].material, wallMaterial_);
+        consider(wallMaterial_, scene_.bodies[i].material);
       for (std::size_t j = 0; j < n; ++j)
         if (j != i)
           consider(scene_.bodies[i].material, scene_.bodies[j].material);
@@ -151,6 +180,21 @@ DemStepper::DemStepper(DemScene scene) : scene_(std::move(scene))
   angularVelocity_.resize(n);
   margin_.resize(n);
   boxes_.resize(n);
+}
+
+NormalLaw DemStepper::normalLaw(int first, int second) const
+{
+  const bool wall = first < 0;
+  const DemBody& b = scene_.bodies[second];
+  const int materialA = wall ? wallMaterial_ : scene_.bodies[first].material;
+  const ContactParameters& p = scene_.contact.parameters(materialA, b.material);
+  const double m = effectiveMass(wall ? infinity : contactMass(scene_.bodies[first]), contactMass(b));
+  if (!p.hertz)
+    return linearSpringDashpot(p.restitution, p.contactTime, m);
+  const double rb = hertzRadius_[second];
+  const double R = wall ? rb : hertzRadius_[first] * rb / (hertzRadius_[first] + rb);
+  return hertzSpringDashpot(hertzAlpha_[materialA * scene_.contact.materials.size() + b.material],
+                            hertzEffectiveModulus(p.youngsModulus, p.poissonRatio), R, m);
 }
 
 DemState DemStepper::start(std::vector<RigidBodyState> bodies, double time)
@@ -232,9 +276,8 @@ void DemStepper::evaluate(DemState& state, double h, bool accumulate)
     const DemBody& b = scene_.bodies[second];
     const int materialA = wall ? wallMaterial_ : scene_.bodies[first].material;
     const ContactParameters& p = scene_.contact.parameters(materialA, b.material);
-    const double massA = wall ? infinity : contactMass(scene_.bodies[first]);
-    const NormalLaw law = linearSpringDashpot(p.restitution, p.contactTime, effectiveMass(massA, contactMass(b)));
-    const NormalLaw springOnly{law.stiffness, 0.0};
+    const NormalLaw law = normalLaw(first, second);
+    const NormalLaw springOnly{law.model, law.stiffness, 0.0};
     relative_.resize(found_.size());
     weight_.resize(found_.size());
     double total = 0.0;
@@ -252,14 +295,15 @@ void DemStepper::evaluate(DemState& state, double h, bool accumulate)
       const double w = weight_[k] / total;
       if (!(w > 0.0))
         continue;
-      const NormalLaw share{w * law.stiffness, w * law.damping};
+      const NormalLaw share{law.model, w * law.stiffness, w * law.damping};
       const double normalSpeed = relative_[k].dot(g.normal);
       ContactRecord r;
       r.first = first;
       r.second = second;
       r.normalForce = meanNormalForce(share, g.depth, -normalSpeed, h);
-      r.stiffness = share.stiffness;
-      r.tangentialStiffness = p.tangentialStiffnessRatio * share.stiffness;
+      r.stiffness = normalStiffness(share, g.depth);
+      r.normalEnergy = normalEnergy(share, g.depth);
+      r.tangentialStiffness = p.tangentialStiffnessRatio * r.stiffness;
       if (g.depth > 0.0) {
         const ContactKey key{first, second, g.featureA, g.featureB};
         const auto old = std::lower_bound(state.history.begin(), state.history.end(), key,
@@ -268,7 +312,8 @@ void DemStepper::evaluate(DemState& state, double h, bool accumulate)
             (old != state.history.end() && old->key == key) ? old->spring : Eigen::Vector3d::Zero();
         const Eigen::Vector3d vt = relative_[k] - normalSpeed * g.normal;
         r.tangentialForce =
-            tangentialForce(spring, g.normal, vt, r.tangentialStiffness, p.tangentialStiffnessRatio * share.damping,
+            tangentialForce(spring, g.normal, vt, r.tangentialStiffness,
+                            p.tangentialStiffnessRatio * normalDamping(share, g.depth),
                             p.friction * std::max(r.normalForce, 0.0), accumulate ? h : 0.0);
         r.spring = spring;
         Eigen::Vector3d rolling =
@@ -285,7 +330,7 @@ void DemStepper::evaluate(DemState& state, double h, bool accumulate)
           const Eigen::Vector3d roll = omega - omega.dot(g.normal) * g.normal;
           r.rollingStiffness = r.tangentialStiffness * R * R;
           r.rollingMoment = tangentialForce(rolling, g.normal, roll, r.rollingStiffness,
-                                            p.tangentialStiffnessRatio * share.damping * R * R,
+                                            p.tangentialStiffnessRatio * normalDamping(share, g.depth) * R * R,
                                             p.rollingFriction * R * std::max(r.normalForce, 0.0), accumulate ? h : 0.0);
           r.rolling = rolling;
         }
@@ -443,8 +488,8 @@ DemEnergy DemStepper::energy(const DemState& state) const
   }
   for (const ContactRecord& r : state.contacts)
     if (r.geometry.depth > 0.0)
-      e.elastic += 0.5 * r.stiffness * r.geometry.depth * r.geometry.depth +
-                   0.5 * r.tangentialStiffness * r.spring.squaredNorm() + 0.5 * r.rollingStiffness * r.rolling.squaredNorm();
+      e.elastic += r.normalEnergy + 0.5 * r.tangentialStiffness * r.spring.squaredNorm() +
+                   0.5 * r.rollingStiffness * r.rolling.squaredNorm();
   return e;
 }
 

@@ -3,7 +3,8 @@
 // "sub-stepped when the contact time scale is shorter than the SPH step"): bodies under
 // gravity, held loads and contact, advanced over an interval in sub-steps.
 //
-// Sub-step. A collision of contact time t_c is resolved by h = t_c / 20 (ContactSettings'
+// Sub-step. A collision of contact time t_c (a Hertz pair's: at its impactSpeed, for the
+// lightest and smallest bodies of its materials) is resolved by h = t_c / 20 (ContactSettings'
 // substepsPerContactTime): the damped normal oscillation's w_d h = pi / 20 (w0 h = 0.19
 // at e = 0.1), for which the scheme below is stable (w0 h < 2) with a phase error of about
 // (w0 h)^2 / 24 = 0.2 %; the restitution and the contact time come out within 0.9 % and
@@ -48,6 +49,7 @@
 #include "solids/ContactBroadPhase.hpp"
 #include "solids/ContactGeometry.hpp"
 #include "solids/ContactHistory.hpp"
+#include "solids/ContactLaw.hpp"
 #include "solids/ContactSettings.hpp"
 #include "solids/ContactShape.hpp"
 #include "solids/ContactWall.hpp"
@@ -107,7 +109,8 @@ struct ContactRecord {
   double normalForce = 0.0; // F_n of ContactLaw.hpp (the sub-step's mean)
   Eigen::Vector3d tangentialForce = Eigen::Vector3d::Zero();
   Eigen::Vector3d spring = Eigen::Vector3d::Zero(); // xi
-  double stiffness = 0.0;                           // w k, w k_t: this contact's share
+  double stiffness = 0.0;                           // w dF/d(delta), w k_t: this contact's share
+  double normalEnergy = 0.0;                        // of its share of the normal spring
   double tangentialStiffness = 0.0;                 // of the pair's (ContactLaw.hpp)
   Eigen::Vector3d rollingMoment = Eigen::Vector3d::Zero(); // M_r on the second body (rolling friction)
   Eigen::Vector3d rolling = Eigen::Vector3d::Zero();       // theta_r
@@ -172,8 +175,13 @@ public:
 private:
   void evaluate(DemState& state, double h, bool accumulate);
 
+  // The normal law of a contact between `first` (body, or -1 - wall) and body `second`.
+  NormalLaw normalLaw(int first, int second) const;
+
   DemScene scene_;
   std::vector<Eigen::Matrix3d> inertiaInverse_;
+  std::vector<double> hertzAlpha_;  // per pair of materials: alpha(e) of a Hertz pair
+  std::vector<double> hertzRadius_; // per body: R of Hertz's R* (ContactLaw.hpp)
   int wallMaterial_ = 0;
   double substep_ = 0.0;
   // Per-evaluation work space (kept to avoid allocation per sub-step).

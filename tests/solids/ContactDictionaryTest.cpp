@@ -103,6 +103,45 @@ TEST(ContactDictionary, OffWithoutTheBlockAndBodiesDefaultToSolid)
   EXPECT_EQ(t.contact.meshSphereSpacing, 1e-4);
 }
 
+TEST(ContactDictionary, HertzModel)
+{
+  const SolidsDict s =
+      parse(withContact("    default { model hertz; restitution 0.6; youngsModulus 1e7; impactSpeed 0.2; }\n"
+                        "    pairs\n"
+                        "    {\n"
+                        "        steelOnWall { materials (steel wall); poissonRatio 0.25; }\n"
+                        "        glassOnGlass { materials (glass glass); model linear; contactTime 1e-4; }\n"
+                        "    }\n"));
+  const ContactSettings& c = s.contact;
+  const int glass = c.material("glass"), steel = c.material("steel"), wall = c.material("wall");
+  const ContactParameters& d = c.parameters(glass, steel);
+  EXPECT_TRUE(d.hertz);
+  EXPECT_EQ(d.restitution, 0.6);
+  EXPECT_EQ(d.youngsModulus, 1e7);
+  EXPECT_EQ(d.poissonRatio, 0.3);
+  EXPECT_EQ(d.impactSpeed, 0.2);
+  EXPECT_TRUE(c.parameters(wall, steel).hertz);
+  EXPECT_EQ(c.parameters(wall, steel).poissonRatio, 0.25);
+  EXPECT_FALSE(c.parameters(glass, glass).hertz);
+  EXPECT_EQ(c.parameters(glass, glass).contactTime, 1e-4);
+  const std::string hertz = "    default { model hertz; restitution 0.6; youngsModulus 1e7; impactSpeed 0.2; }\n";
+  expectError(withContact("    default { model hertz; restitution 0.6; impactSpeed 0.2; }\n"), 10, "youngsModulus");
+  expectError(withContact("    default { model hertz; restitution 0.6; youngsModulus 1e7; }\n"), 10, "impactSpeed");
+  expectError(withContact("    default { model hertz; restitution 0.6; youngsModulus 1e7; impactSpeed 0.2; "
+                          "contactTime 1e-3; }\n"),
+              10, "contactTime is for the linear model");
+  expectError(withContact("    default { model hertz; restitution 0.6; youngsModulus -1; impactSpeed 0.2; }\n"), 10,
+              "youngsModulus = -1 must be positive");
+  expectError(withContact("    default { model hertz; restitution 0.6; youngsModulus 1e7; poissonRatio 0.5; "
+                          "impactSpeed 0.2; }\n"),
+              10, "poissonRatio = 0.5 must be in [0, 0.5)");
+  expectError(withContact("    default { restitution 0.6; contactTime 1e-3; youngsModulus 1e7; }\n"), 10,
+              "youngsModulus is for the Hertz model");
+  expectError(withContact("    default { model hertzian; restitution 0.6; contactTime 1e-3; }\n"), 10, "hertz");
+  expectError(withContact(hertz + "    pairs\n    {\n        p { materials (glass glass); model linear; }\n    }\n"),
+              13, "contactTime");
+}
+
 TEST(ContactDictionary, BadInputNamesTheFileAndLine)
 {
   const std::string ok = "    default { restitution 0.9; contactTime 1e-4; }\n";

@@ -45,8 +45,8 @@ TEST(ContactLaw, EffectiveMass)
   EXPECT_TRUE(std::isinf(effectiveMass(inf, inf)));
 }
 
-// The mean of k delta(s) + c delta' over the s in [-h/2, h/2] with delta(s) > 0, by the
-// midpoint rule on a fine grid.
+// The mean of k delta(s) + c delta' (Hertz: k_h delta^1.5 + c_h delta^0.25 delta') over the
+// s in [-h/2, h/2] with delta(s) > 0, by the midpoint rule on a fine grid.
 double quadrature(const NormalLaw& law, double depth, double rate, double h)
 {
   const int n = 200000;
@@ -55,14 +55,15 @@ double quadrature(const NormalLaw& law, double depth, double rate, double h)
     const double s = -0.5 * h + (k + 0.5) * h / n;
     const double d = depth + rate * s;
     if (d > 0.0)
-      sum += law.stiffness * d + law.damping * rate;
+      sum += law.model == NormalModel::linear ? law.stiffness * d + law.damping * rate
+                                              : law.stiffness * d * std::sqrt(d) + law.damping * std::pow(d, 0.25) * rate;
   }
   return sum / n;
 }
 
 TEST(ContactLaw, SubStepMeanOfTheNormalForce)
 {
-  const NormalLaw law{1e4, 20.0};
+  const NormalLaw law{NormalModel::linear, 1e4, 20.0};
   const double h = 1e-4;
   // Inside a contact: the law itself.
   EXPECT_DOUBLE_EQ(meanNormalForce(law, 1e-3, 0.5, h), 1e4 * 1e-3 + 20.0 * 0.5);
@@ -80,6 +81,66 @@ TEST(ContactLaw, SubStepMeanOfTheNormalForce)
       EXPECT_NEAR(meanNormalForce(law, depth, rate, h), exact, 1e-4 * (std::abs(exact) + 1.0))
           << "depth " << depth << " rate " << rate;
     }
+}
+
+TEST(ContactLaw, SubStepMeanOfHertzsForce)
+{
+  const NormalLaw law = hertzSpringDashpot(0.4, 1e6, 1e-3, 1e-3);
+  EXPECT_EQ(law.model, NormalModel::hertz);
+  EXPECT_DOUBLE_EQ(law.stiffness, 4.0 / 3.0 * 1e6 * std::sqrt(1e-3));
+  EXPECT_DOUBLE_EQ(law.damping, 0.4 * std::sqrt(1e-3 * law.stiffness));
+  const double h = 1e-4;
+  EXPECT_DOUBLE_EQ(meanNormalForce(law, 1e-4, 0.0, h), law.stiffness * 1e-6);
+  EXPECT_EQ(meanNormalForce(law, -1e-4, -1.0, h), 0.0);
+  for (double depth : {-4e-5, -1e-5, 0.0, 1e-5, 4e-5, 2e-4})
+    for (double rate : {1.0, -1.0, 0.3}) {
+      const double exact = quadrature(law, depth, rate, h);
+      EXPECT_NEAR(meanNormalForce(law, depth, rate, h), exact, 1e-5 * (std::abs(exact) + 1e-3))
+          << "depth " << depth << " rate " << rate;
+    }
+  // The spring's stiffness, dashpot and energy at an overlap.
+  EXPECT_DOUBLE_EQ(normalStiffness(law, 4e-6), 1.5 * law.stiffness * 2e-3);
+  EXPECT_DOUBLE_EQ(normalDamping(law, 1.6e-5), law.damping * std::pow(1.6e-5, 0.25));
+  EXPECT_DOUBLE_EQ(normalEnergy(law, 4e-6), 0.4 * law.stiffness * std::pow(4e-6, 2.5));
+  EXPECT_EQ(normalStiffness(law, -1e-6), 0.0);
+  EXPECT_EQ(normalEnergy(law, -1e-6), 0.0);
+}
+
+// Hertz's damping ratio: alpha(e) rebounds the dimensionless impact with e (checked by an
+// integration of its own, explicit Euler-Cromer at a step 20 x finer than the law's), and
+// falls as e rises; the contact time's formula against the same integration undamped.
+TEST(ContactLaw, HertzDampingRatioGivesTheRestitution)
+{
+  double previous = std::numeric_limits<double>::infinity();
+  for (double e : {0.1, 0.3, 0.5, 0.7, 0.9}) {
+    const double alpha = hertzDampingRatio(e);
+    EXPECT_LT(alpha, previous);
+    previous = alpha;
+    double x = 0.0, v = 1.0, t = 0.0;
+    const double dt = 5e-5;
+    do {
+      v += dt * (-x * std::sqrt(std::max(x, 0.0)) - alpha * std::pow(std::max(x, 0.0), 0.25) * v);
+      x += dt * v;
+      t += dt;
+    } while (x > 0.0 && t < 100.0);
+    EXPECT_NEAR(-v, e, 2e-4) << "e " << e << " alpha " << alpha;
+  }
+  EXPECT_EQ(hertzDampingRatio(1.0), 0.0);
+  EXPECT_THROW(hertzDampingRatio(0.0), core::Error);
+  EXPECT_THROW(hertzDampingRatio(1.5), core::Error);
+  // t_c = 2.868 (m^2 / (R E*^2 v))^(1/5): with m = 1, k_h = 1, v = 1, i.e. E* = 3/4, R = 1,
+  // the undamped impact x'' = -x^1.5 lasts 2.868 (1 / (9/16))^(1/5).
+  double x = 0.0, v = 1.0, t = 0.0;
+  const double dt = 1e-5;
+  do {
+    v -= dt * x * std::sqrt(std::max(x, 0.0));
+    x += dt * v;
+    t += dt;
+  } while (x > 0.0);
+  EXPECT_NEAR(hertzContactTime(0.75, 1.0, 1.0, 1.0), t, 1e-3 * t);
+  EXPECT_DOUBLE_EQ(hertzEffectiveModulus(2e6, 0.5), 2e6 / 1.5);
+  EXPECT_THROW(hertzSpringDashpot(0.1, 0.0, 1.0, 1.0), core::Error);
+  EXPECT_THROW(hertzSpringDashpot(0.1, 1.0, -1.0, 1.0), core::Error);
 }
 
 TEST(ContactLaw, TangentialSpringSticksSlipsAndTurns)

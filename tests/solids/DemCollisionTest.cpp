@@ -4,7 +4,8 @@
 // restitution (rebound over approach speed) is within 2 % of the set value and the contact
 // duration (the overlap's zero crossings, interpolated between sub-steps) within 5 % of the
 // set contact time. The same for a cube and the ring (12 contacts sharing the pair's spring)
-// landing face down. Also: the impulse advance() reports equals the momentum change, the
+// landing face down; Hertz's law (restitution at two speeds, the contact time, the resting
+// overlap). Also: the impulse advance() reports equals the momentum change, the
 // contact log's rows name the pair, and the scene of a case (solidsDict, domain) with the
 // stepper's errors.
 #include "DemSceneSupport.hpp"
@@ -127,6 +128,83 @@ TEST(DemCollision, SphereOnWallRestitutionAndContactTime)
       errors.check(c, e, eAndPhase(e, phase));
     }
   errors.print("sphere-wall");
+}
+
+// Hertz's law (ContactLaw.hpp, Hertz): a steel-dense sphere of r = 2 mm on a soft floor (E =
+// 1e7 Pa, nu 0.3, impactSpeed 0.1 m/s): the sub-step is t_c(0.1 m/s) / 20; the restitution
+// is e within 2 % at the design speed and at a tenth of it (the law's e does not depend on
+// the speed); undamped (e = 1) the collision lasts 2.868 (m^2 / (R E*^2 v))^(1/5) within 2 %
+// at both speeds; at rest under gravity the sphere sits (m g / k_h)^(2/3) deep within 1 %;
+// two spheres (R* = r / 2) rebound with e too.
+ContactSettings hertzSettings(double e)
+{
+  ContactParameters p{e, 1e-3, 0.3}; // contactTime unused by Hertz
+  p.hertz = true;
+  p.youngsModulus = 1e7;
+  p.poissonRatio = 0.3;
+  p.impactSpeed = 0.1;
+  return ContactSettings::uniform(p);
+}
+
+TEST(DemCollision, HertzRestitutionContactTimeAndRestingOverlap)
+{
+  const double r = 2e-3, Estar = hertzEffectiveModulus(1e7, 0.3);
+  double worstE = 0.0, worstT = 0.0;
+  for (double e : {0.1, 0.5, 0.9, 1.0})
+    for (double v : {0.1, 0.01}) {
+      DemScene scene;
+      scene.contact = hertzSettings(e);
+      scene.walls = contactWalls(test::boxWithWalls({0, 0, 0}, {0.1, 0.1, 0.1}, {2}));
+      scene.bodies = {test::demBody("ball", geometry::Sphere({0, 0, 0}, r), 7800)};
+      DemStepper dem(scene);
+      const double m = scene.bodies[0].mass;
+      EXPECT_NEAR(dem.substep(), hertzContactTime(Estar, r, m, 0.1) / 20.0, 1e-15);
+      const double gap = v * dem.substep() * 2.4;
+      DemState s = dem.start({test::at({0.05, r + gap, 0.05}, Eigen::Quaterniond::Identity(), {0, -v, 0})});
+      const Collision c = collide(
+          dem, s, [&](const DemState& x) { return r - x.bodies[0].position.y(); },
+          [](const DemState& x) { return x.bodies[0].velocity.y(); }, v);
+      EXPECT_NEAR(c.restitution / e, 1.0, 0.02) << "e " << e << " v " << v;
+      worstE = std::max(worstE, std::abs(c.restitution / e - 1.0));
+      if (e == 1.0) {
+        const double tc = hertzContactTime(Estar, r, m, v);
+        EXPECT_NEAR(c.duration / tc, 1.0, 0.02) << "v " << v;
+        worstT = std::max(worstT, std::abs(c.duration / tc - 1.0));
+      }
+    }
+  std::printf("Hertz sphere-wall: worst restitution error %.3g %%, worst contact-time error (e = 1) %.3g %%\n",
+              100 * worstE, 100 * worstT);
+  // At rest on the floor under gravity.
+  DemScene scene;
+  scene.contact = hertzSettings(0.5);
+  scene.gravity = Vector3d(0, -9.81, 0);
+  scene.walls = contactWalls(test::boxWithWalls({0, 0, 0}, {0.1, 0.1, 0.1}, {2}));
+  scene.bodies = {test::demBody("ball", geometry::Sphere({0, 0, 0}, r), 7800)};
+  DemStepper dem(scene);
+  DemState s = dem.start({test::at({0.05, r, 0.05})});
+  dem.advance(s, 0.2);
+  const double kh = 4.0 / 3.0 * Estar * std::sqrt(r);
+  const double expected = std::pow(scene.bodies[0].mass * 9.81 / kh, 2.0 / 3.0);
+  const double depth = r - s.bodies[0].position.y();
+  std::printf("Hertz sphere at rest: overlap %.6g m, (m g / k_h)^(2/3) = %.6g m (%.3g %%)\n", depth, expected,
+              100 * (depth / expected - 1));
+  EXPECT_NEAR(depth / expected, 1.0, 0.01);
+  EXPECT_LT(s.bodies[0].velocity.norm(), 1e-6);
+  // Two equal spheres head on.
+  for (double e : {0.3, 0.8}) {
+    DemScene pair;
+    pair.contact = hertzSettings(e);
+    pair.bodies = {test::demBody("a", geometry::Sphere({0, 0, 0}, r), 7800),
+                   test::demBody("b", geometry::Sphere({0, 0, 0}, r), 7800)};
+    DemStepper d2(pair);
+    EXPECT_NEAR(d2.substep(), hertzContactTime(Estar, 0.5 * r, 0.5 * pair.bodies[0].mass, 0.1) / 20.0, 1e-15);
+    const double v = 0.05, gap = v * d2.substep() * 3.3;
+    DemState p2 = d2.start({test::at({0, 0, 0}, Eigen::Quaterniond::Identity(), {v, 0, 0}), test::at({2 * r + gap, 0, 0})});
+    const Collision c = collide(
+        d2, p2, [&](const DemState& x) { return 2 * r - (x.bodies[1].position - x.bodies[0].position).norm(); },
+        [](const DemState& x) { return x.bodies[1].velocity.x() - x.bodies[0].velocity.x(); }, v);
+    EXPECT_NEAR(c.restitution / e, 1.0, 0.02) << "pair e " << e;
+  }
 }
 
 // Face-down impacts of a cube (one contact, a four-point manifold) and of the ring (12

@@ -1,6 +1,5 @@
 #!/usr/bin/env bash
-# Adversarial scenes of issue 8 that exist without contact (issue 6 adds a body started
-# touching a wall and two bodies in contact): each must either run to its end or stop with
+# The adversarial scenes of issue 8: each must either run to its end or stop with
 # the instability message of NUMERICS.md "Diagnostics" and an intact last good time folder
 # (read back with gcsphCheckParticles); never a hang (each run is under `timeout`), never a
 # crash (a signal's exit status), never a temporary or unreadable time folder.
@@ -14,11 +13,17 @@
 #                   box, delta0 = 1 mm) with the sphere started at cs = 4 m/s along +x
 #   bodyInCorner    the same sphere released at rest in the corner (0 0 0), the fluid gap
 #                   delta0/2 from the three walls, gravity (-1 -1 -1) 9.81/sqrt(3) into it
+#   bodyTouchingWall  the same sphere started at rest as close to the floor as the mesher
+#                   allows (the fluid gap delta0/2: nearer is an error naming the solidsDict
+#                   line), with DEM contact (e 0.5, t_c 2 ms, mu 0.3): it drops onto the
+#                   floor within 10 ms and rests there in contact
+#   bodiesInContact two spheres R = 2 mm touching at the start, the second pressing on the
+#                   first at 0.1 m/s, with the same contact
 #
 # Usage: tests/stability/adversarialScenes.sh [-bin DIR] [-backend B] [-steps N] [-budget S]
 #            [-scenes LIST] [-out DIR] [-quick]
 #   -steps N   steps per scene (default 2000; -quick 150); -budget S per scene (default 600;
-#              -quick 120); -scenes comma-separated (default all four); -out: each scene's
+#              -quick 120); -scenes comma-separated (default all six); -out: each scene's
 #              record and logs (default $OUT, else build/stability/scenes); -quick: the cavity
 #              at delta0 = 0.1.
 # Prints one line per scene and exits 1 when a scene did not end cleanly. Sourced (by
@@ -27,7 +32,7 @@
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 source "$here/stabilityFunctions.sh"
 
-sceneNames="lidTenfold packedRegion bodyAtSoundSpeed bodyInCorner"
+sceneNames="lidTenfold packedRegion bodyAtSoundSpeed bodyInCorner bodyTouchingWall bodiesInContact"
 
 scene_lidTenfold() { # dir delta0 (cavity)
     stabPrepare cavity "$1" "$2" && stabSet "$1" yMax/U "(10 0 0)" && stabFill cavity "$1"
@@ -74,6 +79,32 @@ scene_bodyInCorner() {
     sphereScene "$1" && stabSet "$1" bodies/ball/position "(0.0035 0.0035 0.0035)" &&
         stabSet "$1" bodies/ball/angularVelocity "(0 0 0)" && stabSet "$1" gravity "(-5.66381 -5.66381 -5.66381)" &&
         sphereFill "$1"
+}
+
+# Contact on (constant/solidsDict's contact block): e 0.5, t_c 2 ms (80 steps of (24)), mu 0.3.
+contactOn() {
+    printf 'contact { default { restitution 0.5; contactTime 2e-3; friction 0.3; } }\n' >> "$1/constant/solidsDict"
+}
+
+scene_bodyTouchingWall() {
+    sphereScene "$1" && stabSet "$1" bodies/ball/position "(0.006 0.0035 0.006)" &&
+        stabSet "$1" bodies/ball/angularVelocity "(0 0 0)" && contactOn "$1" && sphereFill "$1"
+}
+
+scene_bodiesInContact() {
+    sphereScene "$1" || return 1
+    cat > "$1/constant/solidsDict" <<EOF
+FoamFile { version 2.0; format ascii; class dictionary; location "constant"; object solidsDict; }
+// tests/stability/adversarialScenes.sh bodiesInContact: two spheres touching at the start,
+// the second pressing on the first at 0.1 m/s.
+gravity (0 -9.81 0);
+bodies
+{
+    left  { shape { type sphere; radius 2e-3; } density 2000; position (0.004 0.006 0.006); }
+    right { shape { type sphere; radius 2e-3; } density 2000; position (0.008 0.006 0.006); velocity (-0.1 0 0); }
+}
+EOF
+    contactOn "$1" && sphereFill "$1"
 }
 
 # Runs one scene: record in OUT/NAME/record, its logs beside it; prints a line.

@@ -12,6 +12,8 @@
 #             symmetry planes: each must stop with the instability message (step, time,
 #             particle), exit 1, before its last step, with no temporary folder left and a
 #             last time folder that gcsphCheckParticles reads back.
+#   contact:  two spheres touching at the start (adversarialScenes.sh bodiesInContact) run
+#             their steps cleanly.
 # Usage: quickStability.sh <bin dir> <source dir>
 set -u
 bin=$1; src=$2
@@ -75,6 +77,13 @@ for s in lidTenfold:150:density bodyAtSoundSpeed:50:cavitation; do
     cp "$work/scenes/$name/record" "$work/$name/record"
     expectStop "$name" "$work/$name" "$reason"
 done
+# Two bodies in contact at the start (adversarialScenes.sh bodiesInContact) run their steps.
+runScene bodiesInContact "$work" "$work/scenes" 60 120 cpu 0.1 > /dev/null
+rec=$work/scenes/bodiesInContact/record
+r=0
+[ "$(stabField "$rec" outcome)" = stable ] && [ "$(stabField "$rec" clean)" = yes ] &&
+    [ "$(stabField "$rec" readBack)" = ok ] || { r=1; cat "$rec"; }
+check "bodiesInContact: two spheres touching at the start run 60 steps with contact ($(stabField "$rec" wall) s)" $r
 stabPrepare cavitySymmetry "$work/slab" 0.1 > /dev/null && stabFill cavitySymmetry "$work/slab" &&
     stabSetTarget "$work/slab" 50 5 && stabSolve "$work/slab" 60 cpu && stabClassify "$work/slab" > "$work/slab/record"
 expectStop "one fluid layer between symmetry planes" "$work/slab" cavitation
