@@ -6,6 +6,8 @@
 # the logs, postProcessing/ (with what the tutorial's scripts sample there, e.g.
 # multiParticle's snapshot slabs), the log.* of the tutorial's own scripts, and log.wall: the wall time of its Allrun
 # in seconds and Allrun's exit status (the device returns at most 8 files: one per run).
+# The archive is renewed every 30 s while a run goes on, so a call that ends first (its
+# device time spent) still returns what the runs had written.
 # Usage: tests/gpu/tutorialRuns.sh [-limit S] run...
 #   run: dkt | multiParticle/spheres | multiParticle/rings | <tutorial> (Allrun with no arguments)
 set -uo pipefail
@@ -36,11 +38,31 @@ for run in "$@"; do
     done
     (
         cd "$copy" || exit 1
+        pack() { # the archive, renamed into place: a call cut off leaves the last whole one
+            tar czf "$out/.$name.tar.gz" $(ls -d log.* */log.* postProcessing */postProcessing 2>/dev/null) &&
+                mv "$out/.$name.tar.gz" "$out/$name.tar.gz"
+        }
         start=$(date +%s.%N)
-        timeout "$limit" ./Allrun $args > log.Allrun 2>&1
+        timeout "$limit" ./Allrun $args > log.Allrun 2>&1 &
+        allrun=$!
+        # Every 30 s the archive so far, in case the device call ends before the runs do.
+        while kill -0 $allrun 2> /dev/null; do
+            sleep 30
+            echo "cut off after $(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.0f", b - a }') s" > log.wall
+            pack
+        done
+        wait $allrun
         rc=$?
         awk -v a="$start" -v b="$(date +%s.%N)" -v rc=$rc 'BEGIN { printf "%.1f s rc=%d\n", b - a, rc }' > log.wall
-        tar czf "$out/$name.tar.gz" $(ls -d log.* */log.* postProcessing */postProcessing 2>/dev/null)
+        # A tutorial's snapshot slabs at the times it reached (multiParticle/snapshots).
+        if [ -x ./snapshots ]; then
+            times=""
+            for t in 0.175 0.35 0.525 0.7; do
+                for d in "$t" */"$t"; do [ -d "$d" ] && { times="$times $t"; break; }; done
+            done
+            [ -n "$times" ] && ./snapshots -sampleOnly -times "${times# }" $args >> log.Allrun 2>&1
+        fi
+        pack
     ) &
     pids+=($!)
 done
