@@ -254,7 +254,13 @@ void Dictionary::checkKeys(const std::vector<std::string>& allowed) const
       first = &e;
       message = what;
     } else {
-      message += "\n" + e.where.str() + ": error: keyword '" + fullKey(e.keyword) + "': " + what;
+      // Appended piece by piece (GCC 12 warns falsely, -Wrestrict, on "literal" + string&&).
+      message += '\n';
+      message += e.where.str();
+      message += ": error: keyword '";
+      message += fullKey(e.keyword);
+      message += "': ";
+      message += what;
     }
   }
   if (first) throw FatalIOError(first->where, message, fullKey(first->keyword));
