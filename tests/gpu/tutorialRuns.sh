@@ -43,17 +43,22 @@ for run in "$@"; do
                 mv "$out/.$name.tar.gz" "$out/$name.tar.gz"
         }
         start=$(date +%s.%N)
-        timeout "$limit" ./Allrun $args > log.Allrun 2>&1 &
+        # Allrun's end time and status from its own subshell (the loop below sleeps).
+        ( timeout "$limit" ./Allrun $args > log.Allrun 2>&1; echo "$? $(date +%s.%N)" > .allrunEnd ) &
         allrun=$!
-        # Every 30 s the archive so far, in case the device call ends before the runs do.
+        # Every 10 s a look, every 30 s the archive so far, in case the device call ends first.
+        k=0
         while kill -0 $allrun 2> /dev/null; do
-            sleep 30
-            echo "cut off after $(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.0f", b - a }') s" > log.wall
-            pack
+            sleep 10
+            k=$((k + 1))
+            if [ $((k % 3)) -eq 0 ]; then
+                echo "cut off after $(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.0f", b - a }') s" > log.wall
+                pack
+            fi
         done
         wait $allrun
-        rc=$?
-        awk -v a="$start" -v b="$(date +%s.%N)" -v rc=$rc 'BEGIN { printf "%.1f s rc=%d\n", b - a, rc }' > log.wall
+        read -r rc end < .allrunEnd
+        awk -v a="$start" -v b="$end" -v rc="$rc" 'BEGIN { printf "%.1f s rc=%d\n", b - a, rc }' > log.wall
         # A tutorial's snapshot slabs at the times it reached (multiParticle/snapshots).
         if [ -x ./snapshots ]; then
             times=""
