@@ -131,7 +131,7 @@ DemStepper::DemStepper(DemScene scene) : scene_(std::move(scene))
   // Per material: the lightest and the smallest body that moves by contact (the shortest
   // Hertz contact time of the material's pairs is theirs: t_c grows with m* and R*).
   std::vector<double> lightest(materials, infinity), smallest(materials, infinity);
-  for (std::size_t i = 0; i < n; ++i)
+  for (std::size_t i = 0; i < n && contact; ++i)
     if (movesByContact(scene_.bodies[i])) {
       lightest[scene_.bodies[i].material] = std::min(lightest[scene_.bodies[i].material], scene_.bodies[i].mass);
       smallest[scene_.bodies[i].material] = std::min(smallest[scene_.bodies[i].material], hertzRadius_[i]);

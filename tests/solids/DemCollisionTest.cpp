@@ -241,6 +241,22 @@ TEST(DemCollision, FlatImpactsOfACubeAndARing)
   errors.print("cube and ring face down");
 }
 
+// Without a contact block the bodies pass through each other, in one step per interval.
+TEST(DemCollision, WithoutContactBodiesPassThrough)
+{
+  DemScene scene; // contact.enabled false
+  scene.bodies = {test::demBody("a", geometry::Sphere({0, 0, 0}, 1e-3), 2500),
+                  test::demBody("b", geometry::Sphere({0, 0, 0}, 1e-3), 2500)};
+  DemStepper dem(scene);
+  EXPECT_TRUE(std::isinf(dem.substep()));
+  DemState s = dem.start({test::at({0, 0, 0}, Eigen::Quaterniond::Identity(), {0.1, 0, 0}), test::at({3e-3, 0, 0})});
+  dem.advance(s, 0.05);
+  EXPECT_NEAR(s.bodies[0].position.x(), 5e-3, 1e-15);
+  EXPECT_EQ(s.bodies[0].velocity.x(), 0.1);
+  EXPECT_EQ(s.bodies[1].position.x(), 3e-3);
+  EXPECT_TRUE(s.contacts.empty());
+}
+
 // advance() returns the contact force averaged over the interval: times dt it is each
 // body's momentum change, equal and opposite.
 TEST(DemCollision, MeanContactLoadIsTheImpulse)
