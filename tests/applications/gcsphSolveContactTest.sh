@@ -6,8 +6,9 @@
 # 2), the log names the contact set-up, postProcessing/contacts/0/contacts.dat has its
 # header and rows at the writes' times for the pair, the series' contact force columns are
 # equal and opposite on the two bodies; the same pair spanning a slab between symmetry planes
-# runs stably too; a restart while they touch continues bit for bit; a pure DEM run (no fluid cloud) rebounds a sphere at the set restitution,
-# writes like a coupled run and restarts; bad contact input (a pair of a material no body
+# runs stably too; a restart while they touch continues bit for bit; a pure DEM run (no
+# fluid cloud) rebounds a sphere at the set restitution (also with Hertz's law and rolling
+# friction, its sub-step from the Hertz contact time), writes like a coupled run and restarts; bad contact input (a pair of a material no body
 # has, a key misspelt) is an error naming constant/solidsDict and the line.
 # Usage: gcsphSolveContactTest.sh <bin dir> <source dir>
 set -u
@@ -112,6 +113,23 @@ check "pure DEM: the floor contact in the log" $?
 "$dict" "$d/system/controlDict" -entry startFrom -set latestTime > /dev/null
 "$dict" "$d/system/controlDict" -entry endTime -set 1.4e-2 > /dev/null
 "$solve" -case "$d" -noBanner > "$d/log.restart" 2>&1 && [ -f "$d/0.014/solids" ]; check "pure DEM: restart from latestTime" $?
+# The same rebound with Hertz's law and rolling friction from the dictionary (model hertz:
+# E 1e6 Pa, the sub-step from the contact time at impactSpeed 0.1 m/s): e v within 2 %.
+hz=$work/hertz
+cp -r "$d" "$hz"; rm -rf "$hz"/0.0* "$hz/postProcessing" "$hz"/log*
+sed -i 's/^contact .*/contact { default { model hertz; restitution 0.5; youngsModulus 1e6; impactSpeed 0.1; friction 0.1; rollingFriction 0.01; } }/' "$hz/constant/solidsDict"
+"$dict" "$hz/system/controlDict" -entry startFrom -set startTime > /dev/null
+"$dict" "$hz/system/controlDict" -entry endTime -set 1.2e-2 > /dev/null
+"$solve" -case "$hz" -noBanner > "$hz/log" 2>&1; check "pure DEM with Hertz's law runs" $?
+h=$(sed -n 's/^Pure DEM .*in sub-steps of at most \([0-9.e+-]*\) s.*/\1/p' "$hz/log")
+awk -v h="${h:-nan}" 'BEGIN { pi = atan2(0, -1); m = 1100 * 4 / 3 * pi * 1e-9; E = 1e6 / (2 * (1 - 0.09))
+    tc = 2.868 * exp(0.2 * log(m * m / (1e-3 * E * E * 0.1))); d = h / (tc / 20) - 1; if (d < 0) d = -d; exit !(d < 1e-4) }'
+rc=$?
+check "pure DEM, Hertz: sub-step $h s = the Hertz contact time at impactSpeed / 20" $rc
+uy=$(awk '!/^#/ { v = $10 } END { print v }' "$hz/postProcessing/solids/0/ball.dat")
+awk -v u="${uy:-nan}" 'BEGIN { d = u - 0.05; if (d < 0) d = -d; exit !(d < 0.02 * 0.05) }'
+rc=$?
+check "pure DEM, Hertz: rebound U_y = $uy m/s (e v = 0.05 within 2 %)" $rc
 sed -i '/^contact/d' "$d/constant/solidsDict"
 "$solve" -case "$d" -noBanner > "$d/log.noContact" 2>&1; [ $? -ne 0 ] && grep -q "no contact block" "$d/log.noContact"
 check "no fluid cloud and no contact block is an error saying so" $?
