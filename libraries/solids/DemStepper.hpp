@@ -27,8 +27,9 @@
 // extrapolated one is within 0.9 % for e >= 0.1 at every phase of the touch (a model
 // oscillator, 34 phases), one force evaluation per sub-step; an implicit solve for v'
 // (iterating the evaluation) does no better (1.3 %). The force evaluation holds the only
-// state a contact keeps: the tangential springs (ContactHistory.hpp), and the state the
-// last two evaluations' loads. Fixed bodies do not move; prescribed bodies
+// state a contact keeps: the tangential and rolling springs (ContactHistory.hpp), and the
+// state the last two evaluations' loads (with the springs, what <time>/contacts saves for a
+// restart: ContactState.hpp). Fixed bodies do not move; prescribed bodies
 // follow their table (the velocity at the sub-step's middle moves them), and contact moves
 // neither: contact forces act on free bodies only (a pair of bodies that contact cannot
 // move is skipped).
