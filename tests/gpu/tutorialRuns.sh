@@ -1,19 +1,32 @@
 #!/usr/bin/env bash
 # Runs on the GPU machine (the device tool), from the repository root, with .device-carry
 # carried (tests/gpu/prepareDeviceCarry.sh): the full cases of the tutorials named, each with
-# its own Allrun on a copy under /tmp, all at once on the one card (backend cuda; the CPU
-# threads shared out), each cut off after the limit. For each run, $OUT/<run>.tar.gz holds
-# the logs, postProcessing/ (with what the tutorial's scripts sample there, e.g.
-# multiParticle's snapshot slabs), the log.* of the tutorial's own scripts, and log.wall: the wall time of its Allrun
-# in seconds and Allrun's exit status (the device returns at most 8 files: one per run).
-# The archive is renewed every 30 s while a run goes on, so a call that ends first (its
-# device time spent) still returns what the runs had written.
-# Usage: tests/gpu/tutorialRuns.sh [-limit S] run...
+# its own Allrun on a copy under .device-runs/ (git-ignored), all at once on the one card
+# (backend cuda; the CPU threads shared out), each cut off after the limit. For each run,
+# $OUT/<run>.tar.gz holds the logs, postProcessing/ (with what the tutorial's scripts sample
+# there, e.g. multiParticle's snapshot slabs), the log.* of the tutorial's own scripts, and
+# log.wall: the wall time of its Allrun in seconds and Allrun's exit status (the device
+# returns at most 8 files: one per run). The archive is renewed every 30 s while a run goes
+# on, so a call that ends first (its device time spent) still returns what the runs had
+# written.
+# Resuming: a run cut off at the limit leaves its copy in .device-runs/, which stays on the
+# machine while it is held (a next call within its idle time, 30 s). Called again, the
+# script continues each such case from its latest time folder (gcsphSolve, startFrom
+# latestTime: bitwise as one run) and appends the continuation's rows to the series of the
+# run from 0 (postProcessing/{solids,contacts,diagnostics}/0), so the tutorials' scripts
+# read one run; log.wall gets a line per call. -fresh starts over.
+# Usage: tests/gpu/tutorialRuns.sh [-limit S] [-fresh] run...
 #   run: dkt | multiParticle/spheres | multiParticle/rings | <tutorial> (Allrun with no arguments)
 set -uo pipefail
-limit=540
-[ "${1:-}" = -limit ] && { limit=$2; shift 2; }
-[ $# -gt 0 ] || { echo "usage: tests/gpu/tutorialRuns.sh [-limit S] run..." >&2; exit 1; }
+limit=540; fresh=no
+while [ $# -gt 0 ]; do
+    case "$1" in
+        -limit) limit=$2; shift 2 ;;
+        -fresh) fresh=yes; shift ;;
+        *) break ;;
+    esac
+done
+[ $# -gt 0 ] || { echo "usage: tests/gpu/tutorialRuns.sh [-limit S] [-fresh] run..." >&2; exit 1; }
 out=${OUT:-/tmp/gcsph-device}
 mkdir -p "$out"
 root=$PWD
@@ -23,7 +36,28 @@ export LD_LIBRARY_PATH=$root/.device-carry/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PA
 cores=$(nproc)
 export OMP_NUM_THREADS=$(( cores / $# > 0 ? cores / $# : 1 ))
 nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader | tee "$out/gpu.txt"
-work=$(mktemp -d)
+work=$root/.device-runs
+mkdir -p "$work"
+# resume CASE LIMIT: continues CASE from its latest time to endTime; appends the new rows to
+# the series of the run from 0. Status: gcsphSolve's (0 when there was nothing left to do).
+resume() {
+    local c=$1 latest rc f
+    latest=$(cd "$c" && ls -d [0-9]* 2>/dev/null | sort -g | tail -n 1)
+    [ -n "$latest" ] && [ "$latest" != 0 ] || return 1
+    gcsphDictionary "$c/system/controlDict" -entry startFrom -set latestTime > /dev/null || return 1
+    timeout "$2" gcsphSolve -case "$c" -noBanner > "$c/log.gcsphSolve.from$latest" 2>&1
+    rc=$?
+    # Rows after the start time (the run from 0 has that one).
+    for f in "$c/postProcessing/solids/$latest"/*.dat; do
+        [ -f "$f" ] && awk '!/^#/ && seen++' "$f" >> "$c/postProcessing/solids/0/$(basename "$f")"
+    done
+    for f in contacts/contacts.dat diagnostics/diagnostics.dat; do
+        local from=$c/postProcessing/${f%%/*}/$latest/${f#*/}
+        [ -f "$from" ] && awk -v t="$latest" '!/^#/ && $1 + 0 > t + 0' "$from" >> "$c/postProcessing/${f%%/*}/0/${f#*/}"
+    done
+    rm -rf "$c/postProcessing"/{solids,contacts,diagnostics}/"$latest"
+    return $rc
+}
 pids=()
 for run in "$@"; do
     tutorial=${run%%/*}
@@ -31,11 +65,18 @@ for run in "$@"; do
     args=""
     [ "$tutorial" != "$run" ] && args=${run#*/}
     copy=$work/$name
-    cp -r "tutorials/$tutorial" "$copy"
-    # The cases' backend: cuda, in the case's controlDict or the common one it includes.
-    for d in "$copy"/system/controlDict "$copy"/*/system/controlDict "$copy"/common/controlDict; do
-        [ -f "$d" ] && grep -q '^backend' "$d" && gcsphDictionary "$d" -entry backend -set cuda > /dev/null
-    done
+    mode=run
+    # A copy whose case got past time 0 continues; one cut off before that starts over.
+    if [ $fresh = no ] && [ -f "$copy/log.Allrun" ] &&
+        ls -d "$copy/${args:-.}"/[0-9]* 2> /dev/null | grep -qv '/0$'; then
+        mode=resume
+    else
+        rm -rf "$copy" && cp -r "tutorials/$tutorial" "$copy"
+        # The cases' backend: cuda, in the case's controlDict or the common one it includes.
+        for d in "$copy"/system/controlDict "$copy"/*/system/controlDict "$copy"/common/controlDict; do
+            [ -f "$d" ] && grep -q '^backend' "$d" && gcsphDictionary "$d" -entry backend -set cuda > /dev/null
+        done
+    fi
     (
         cd "$copy" || exit 1
         pack() { # the archive, renamed into place: a call cut off leaves the last whole one
@@ -43,8 +84,13 @@ for run in "$@"; do
                 mv "$out/.$name.tar.gz" "$out/$name.tar.gz"
         }
         start=$(date +%s.%N)
-        # Allrun's end time and status from its own subshell (the loop below sleeps).
-        ( timeout "$limit" ./Allrun $args > log.Allrun 2>&1; echo "$? $(date +%s.%N)" > .allrunEnd ) &
+        # Allrun's (or the continuation's) end time and status from its own subshell (the
+        # loop below sleeps).
+        if [ $mode = run ]; then
+            ( timeout "$limit" ./Allrun $args > log.Allrun 2>&1; echo "$? $(date +%s.%N)" > .allrunEnd ) &
+        else
+            ( resume "./${args:-.}" "$limit"; echo "$? $(date +%s.%N)" > .allrunEnd ) &
+        fi
         allrun=$!
         # Every 10 s a look, every 30 s the archive so far, in case the device call ends first.
         k=0
@@ -52,13 +98,16 @@ for run in "$@"; do
             sleep 10
             k=$((k + 1))
             if [ $((k % 3)) -eq 0 ]; then
-                echo "cut off after $(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.0f", b - a }') s" > log.wall
+                echo "$mode: cut off after $(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.0f", b - a }') s" > log.wall.now
+                cat log.wall.done log.wall.now > log.wall 2> /dev/null
                 pack
             fi
         done
         wait $allrun
         read -r rc end < .allrunEnd
-        awk -v a="$start" -v b="$end" -v rc="$rc" 'BEGIN { printf "%.1f s rc=%d\n", b - a, rc }' > log.wall
+        awk -v m=$mode -v a="$start" -v b="$end" -v rc="$rc" 'BEGIN { printf "%s: %.1f s rc=%d\n", m, b - a, rc }' >> log.wall.done
+        rm -f log.wall.now
+        cp log.wall.done log.wall
         # A tutorial's snapshot slabs at the times it reached (multiParticle/snapshots).
         if [ -x ./snapshots ]; then
             times=""
