@@ -38,10 +38,10 @@ ContactParameters readParameters(const core::Dictionary& d, const ContactParamet
     p.youngsModulus = fresh ? d.get<double>("youngsModulus") : d.getOrDefault("youngsModulus", base.youngsModulus);
     p.poissonRatio = d.getOrDefault("poissonRatio", base.poissonRatio);
     p.impactSpeed = fresh ? d.get<double>("impactSpeed") : d.getOrDefault("impactSpeed", base.impactSpeed);
-    require(d, "youngsModulus", p.youngsModulus, p.youngsModulus > 0.0 && std::isfinite(p.youngsModulus),
+    require(d, "youngsModulus", p.youngsModulus, p.youngsModulus > 0.0,
             "positive (Young's modulus in Pa)");
     require(d, "poissonRatio", p.poissonRatio, p.poissonRatio >= 0.0 && p.poissonRatio < 0.5, "in [0, 0.5)");
-    require(d, "impactSpeed", p.impactSpeed, p.impactSpeed > 0.0 && std::isfinite(p.impactSpeed),
+    require(d, "impactSpeed", p.impactSpeed, p.impactSpeed > 0.0,
             "positive (the fastest impact in m/s: it sets the sub-step)");
   } else {
     for (const char* key : {"youngsModulus", "poissonRatio", "impactSpeed"})

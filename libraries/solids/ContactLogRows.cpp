@@ -2,11 +2,6 @@
 
 namespace gcsph::solids {
 
-std::vector<io::ContactLogRow> contactLogRows(const DemScene& scene, const DemState& state)
-{
-  return contactLogRows(scene, state, state.time);
-}
-
 std::vector<io::ContactLogRow> contactLogRows(const DemScene& scene, const DemState& state, double time)
 {
   std::vector<io::ContactLogRow> rows;

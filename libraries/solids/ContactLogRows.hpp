@@ -9,9 +9,9 @@
 
 namespace gcsph::solids {
 
-std::vector<io::ContactLogRow> contactLogRows(const DemScene& scene, const DemState& state);
-// The same rows at `time` (a solver's write time, which the sub-steps' sum of h may miss by
-// round-off), so that a write's contact rows and series rows carry one number.
+// The rows of the state's touching contacts at `time` (a solver's write time, which the
+// sub-steps' sum of h may miss by round-off: a write's contact rows and series rows then
+// carry one number).
 std::vector<io::ContactLogRow> contactLogRows(const DemScene& scene, const DemState& state, double time);
 
 } // namespace gcsph::solids

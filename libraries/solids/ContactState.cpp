@@ -28,12 +28,10 @@ std::vector<core::DictionaryItem> vectorItems(const Eigen::Vector3d& v, const st
   return {core::DictionaryItem::makeList({finite(v.x(), what), finite(v.y(), what), finite(v.z(), what)})};
 }
 
+// (The parser refuses non-finite numbers: what get returns is finite.)
 Eigen::Vector3d readVector(const core::Dictionary& d, const std::string& key)
 {
   const auto a = d.get<std::array<double, 3>>(key);
-  for (double c : a)
-    if (!std::isfinite(c))
-      throw core::FatalIOError(whereOf(d, key), "contact state: " + key + " must be finite", scoped(d, key));
   return {a[0], a[1], a[2]};
 }
 
@@ -98,7 +96,7 @@ void readContactState(const std::filesystem::path& file, const DemScene& scene, 
   dict.checkKeys({"previousSubstep", "loads", "springs"});
   const std::size_t n = scene.bodies.size();
   const double previous = dict.get<double>("previousSubstep");
-  if (!(previous >= 0.0) || !std::isfinite(previous))
+  if (!(previous >= 0.0))
     throw core::FatalIOError(whereOf(dict, "previousSubstep"),
                              "contact state: previousSubstep must be zero or positive, got " + number(previous),
                              "previousSubstep");

@@ -23,7 +23,8 @@
 // The reader checks the file against the scene and throws core::FatalIOError naming the
 // file and line: a body of the scene missing or one it does not have, bodies out of order,
 // a wall it does not have, a spring naming neither or both of `first` and `wall`, a
-// non-finite or negative number, two springs of the same contact.
+// negative previousSubstep, features that are not two integers, two springs of the same
+// contact (and, as every dictionary read, a non-finite number).
 #include "solids/DemStepper.hpp"
 
 #include <filesystem>

@@ -125,9 +125,7 @@ DemStepper::DemStepper(DemScene scene) : scene_(std::move(scene))
   hertzAlpha_.assign(scene_.contact.table.size(), 0.0);
   for (std::size_t k = 0; k < scene_.contact.table.size(); ++k)
     if (contact && scene_.contact.table[k].hertz)
-      hertzAlpha_[k] = (k % materials >= k / materials) // each pair once: the table is symmetric
-                           ? hertzDampingRatio(scene_.contact.table[k].restitution)
-                           : hertzAlpha_[(k % materials) * materials + k / materials];
+      hertzAlpha_[k] = hertzDampingRatio(scene_.contact.table[k].restitution);
   // Per material: the lightest and the smallest body that moves by contact (the shortest
   // Hertz contact time of the material's pairs is theirs: t_c grows with m* and R*).
   std::vector<double> lightest(materials, infinity), smallest(materials, infinity);

@@ -137,8 +137,8 @@ struct DemState {
 };
 
 // Kinetic energy of the free bodies, their potential energy in the scene's gravity
-// (-m g . x), and the energy in the contacts' springs (k delta^2 / 2 + k_t |xi|^2 / 2 +
-// k_r |theta_r|^2 / 2).
+// (-m g . x), and the energy in the contacts' springs (the normal spring's, normalEnergy of
+// ContactLaw.hpp, + k_t |xi|^2 / 2 + k_r |theta_r|^2 / 2).
 struct DemEnergy {
   double kinetic = 0.0;
   double potential = 0.0;

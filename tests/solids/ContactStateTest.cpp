@@ -138,7 +138,9 @@ TEST(ContactState, BadFilesAreErrorsNamingFileAndLine)
   expectReadError("        second          cube;", "        second          box;", "no body 'box'");
   expectReadError("previousSubstep", "previousSubstep -1; dummy", "unknown");
   expectReadError("        features        (", "        features        (0.5 ", "two integers");
-  expectReadError("        force           (", "        force           (nan ", "");
+  expectReadError("previousSubstep 5e-05;", "previousSubstep -5e-05;", "previousSubstep must be zero or positive");
+  expectReadError("previousSubstep 5e-05;", "previousSubstep nan;", "is not a finite number");
+  expectReadError("        force           (", "        force           (1 ", "force");
 }
 
 } // namespace

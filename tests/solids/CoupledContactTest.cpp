@@ -94,7 +94,7 @@ TEST(CoupledContact, AHeavySphereComesToRestOnTheFloor)
   EXPECT_LT(s.velocity.norm(), 1e-3 * std::sqrt(weight.norm() / body.mass * o.radius));
   const solids::DemState& state = solver.contactState();
   EXPECT_DOUBLE_EQ(state.time, steps * dt);
-  const auto rows = solids::contactLogRows(solver.contactStepper().scene(), state);
+  const auto rows = solids::contactLogRows(solver.contactStepper().scene(), state, state.time);
   ASSERT_EQ(rows.size(), 1u);
   EXPECT_EQ(rows[0].first, "wall:yMin");
   EXPECT_EQ(rows[0].second, "ball");

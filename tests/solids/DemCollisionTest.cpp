@@ -295,7 +295,7 @@ TEST(DemCollision, ContactLogRowsNameThePairAndTheWall)
                   test::demBody("high", geometry::Sphere({0, 0, 0}, r), 2500)};
   DemStepper dem(scene);
   const DemState s = dem.start({test::at({0.005, r - 1e-6, 0.005}), test::at({0.005, 3 * r - 2e-6, 0.005})});
-  const auto rows = contactLogRows(dem.scene(), s);
+  const auto rows = contactLogRows(dem.scene(), s, s.time);
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[0].first, "wall:yMin");
   EXPECT_EQ(rows[0].second, "low");

@@ -1,4 +1,5 @@
 #include "DemRun.hpp"
+#include "LogNumbers.hpp"
 
 #include "core/Error.hpp"
 #include "core/TimeFolderWriter.hpp"
@@ -12,23 +13,10 @@
 
 #include <chrono>
 #include <cmath>
-#include <sstream>
 #include <string>
 #include <vector>
 
 namespace gcsph::solve {
-
-namespace {
-
-std::string num(double v, int digits = 6)
-{
-  std::ostringstream os;
-  os.precision(digits);
-  os << v;
-  return os.str();
-}
-
-} // namespace
 
 int runPureDem(const core::CaseDirectory& caseDir, const SolveControl& control, const core::CaseDirectory::Time& start,
                const SolidsControl& bodies, core::Log& log, const volatile std::sig_atomic_t& stop)
@@ -57,35 +45,25 @@ int runPureDem(const core::CaseDirectory& caseDir, const SolveControl& control, 
   const double dt = control.fluid.dt;
   const long long nSteps = stepsToEnd(control, start.value);
   log.info("Pure DEM (no fluid cloud at " + start.name + "): " + std::to_string(records.size()) + " bodies, " +
-           std::to_string(dem.scene().walls.size()) + " walls, gravity (" + num(scene.gravity.x()) + " " +
-           num(scene.gravity.y()) + " " + num(scene.gravity.z()) + ") m/s^2 (weight only), step " + num(dt, 8) +
+           std::to_string(dem.scene().walls.size()) + " walls, gravity " + vec(scene.gravity) +
+           " m/s^2 (weight only), step " + num(dt, 8) +
            " s in sub-steps of at most " + num(dem.substep()) + " s, " + std::to_string(nSteps) + " steps to endTime " +
            num(control.endTime));
   if (nSteps == 0) {
     log.info("Start time " + start.name + " is at or after endTime " + num(control.endTime) + ": nothing to do");
     return 0;
   }
-  // The weight in the records' loads (28) with rho_f = 0; contact from each step's mean.
-  const auto setLoads = [&](const std::vector<solids::DemLoad>& contact) {
-    for (std::size_t b = 0; b < records.size(); ++b) {
-      solids::BodyLoads& l = records[b].loads;
-      l = solids::BodyLoads{};
-      if (records[b].body.motion == solids::BodyMotion::free)
-        l.gravityForce = records[b].body.mass * scene.gravity;
-      l.contactForce = contact[b].force;
-      l.contactMoment = contact[b].moment;
-      records[b].body.state = state.bodies[b];
-    }
-  };
-  // At the start the records' own contact loads (zero at time 0; a restart's last step's).
-  for (auto& r : records) {
-    const solids::BodyLoads read = r.loads;
+  // A record's loads: the weight (28) with rho_f = 0 and the contact's.
+  const auto setLoads = [&](solids::BodyRecord& r, const solids::DemLoad& contact) {
     r.loads = solids::BodyLoads{};
-    r.loads.contactForce = read.contactForce;
-    r.loads.contactMoment = read.contactMoment;
     if (r.body.motion == solids::BodyMotion::free)
       r.loads.gravityForce = r.body.mass * scene.gravity;
-  }
+    r.loads.contactForce = contact.force;
+    r.loads.contactMoment = contact.moment;
+  };
+  // At the start the records' own contact loads (zero at time 0; a restart's last step's).
+  for (auto& r : records)
+    setLoads(r, {r.loads.contactForce, r.loads.contactMoment});
   std::vector<io::SolidsSeriesWriter> series;
   for (const auto& r : records) {
     // The header carries constant/transportProperties as every series does (gcsphDrag reads it).
@@ -104,7 +82,10 @@ int runPureDem(const core::CaseDirectory& caseDir, const SolveControl& control, 
     const std::vector<solids::DemLoad> contact = dem.advance(state, dt);
     const double t = start.value + static_cast<double>(step) * dt;
     state.time = t;
-    setLoads(contact);
+    for (std::size_t b = 0; b < records.size(); ++b) {
+      setLoads(records[b], contact[b]);
+      records[b].body.state = state.bodies[b];
+    }
     for (const auto& r : records)
       if (!r.body.state.position.allFinite() || !r.body.state.velocity.allFinite())
         throw core::Error("the DEM run went unstable at step " + std::to_string(step) + ", time " + num(t, 10) +

@@ -6,9 +6,10 @@
 // (solids::DemStepper: sub-steps of t_c / 20 inside each deltaT of system/controlDict),
 // and the run writes what a coupled run writes of them: <time>/solids in each time folder
 // (written and renamed atomically, TimeFolderWriter), postProcessing/solids/<startTime>/
-// <body>.dat (loads: contact and weight; pressure and viscous zero) and the contact log.
-// Restart: startFrom latestTime continues from <time>/solids (the tangential springs start
-// at zero, CoupledSolver.hpp). SIGINT/SIGTERM finish the step, write it and stop.
+// <body>.dat (loads: contact and weight; pressure and viscous zero), the contact log
+// and <time>/contacts. Restart: startFrom latestTime continues from <time>/solids and
+// <time>/contacts (the contact springs and last contact loads, solids/ContactState.hpp).
+// SIGINT/SIGTERM finish the step, write it and stop.
 #include "SolidsControl.hpp"
 #include "SolveControl.hpp"
 #include "core/CaseDirectory.hpp"

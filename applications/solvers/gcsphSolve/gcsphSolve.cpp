@@ -32,8 +32,10 @@
 // in the store only, in the order the clouds are written; binary output is exact, ascii
 // output is exact to the digits FieldIO writes); with bodies too (<time>/solids holds their
 // state and last loads in round-trip digits, CoupledSolver.hpp says why that suffices),
-// except while bodies touch (the tangential springs are not written; CoupledSolver.hpp).
+// also while they touch (<time>/contacts holds the contact springs and last contact loads,
+// solids/ContactState.hpp).
 #include "DemRun.hpp"
+#include "LogNumbers.hpp"
 #include "SolidsControl.hpp"
 #include "SolveControl.hpp"
 #include "core/Banner.hpp"
@@ -73,6 +75,9 @@ using namespace gcsph;
 
 namespace {
 
+using solve::num;
+using solve::vec;
+
 // The one piece of process-wide state: a signal can only set a flag (async-signal-safe).
 volatile std::sig_atomic_t stopRequested = 0;
 
@@ -89,18 +94,6 @@ template <class Real> Store<Real> slice(const Store<Real>& all, Index begin, Ind
   std::vector<Index> indices(static_cast<std::size_t>(end - begin));
   std::iota(indices.begin(), indices.end(), begin);
   return particles::selectParticles(all, indices);
-}
-
-std::string num(double v, int digits = 6)
-{
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-  return buf;
-}
-
-std::string vec(const Eigen::Vector3d& v, int digits = 6)
-{
-  return "(" + num(v.x(), digits) + " " + num(v.y(), digits) + " " + num(v.z(), digits) + ")";
 }
 
 template <class Real> class Run {
