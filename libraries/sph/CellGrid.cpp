@@ -9,7 +9,7 @@
 namespace gcsph::sph {
 
 template <class Real>
-CellGrid<Real> CellGrid<Real>::make(const PeriodicBox<Real>& box, Real supportRadius, Real skinFraction)
+CellGrid<Real> CellGrid<Real>::make(const PeriodicBox<Real>& box, Real supportRadius, Real skinFraction, int reach)
 {
   if (!(supportRadius > Real(0)) || !std::isfinite(supportRadius)) {
     std::ostringstream os;
@@ -22,11 +22,21 @@ CellGrid<Real> CellGrid<Real>::make(const PeriodicBox<Real>& box, Real supportRa
     os << "neighbour search: the skin fraction must be >= 0, got " << skinFraction;
     throw core::Error(os.str());
   }
+  if (reach < 1 || reach > maxReach) {
+    std::ostringstream os;
+    os << "neighbour search: the cells per support radius must be 1 to " << maxReach << ", got " << reach
+       << " (neighbourCellsPerSupport in system/sphSchemes)";
+    throw core::Error(os.str());
+  }
   static constexpr char axisName[3] = {'x', 'y', 'z'};
-  const Real target = supportRadius * (Real(1) + skinFraction);
+  // reach cells of size `target` span R (1 + skinFraction).
+  const Real span = supportRadius * (Real(1) + skinFraction);
+  const Real target = span / Real(reach);
+  const Real minCell = supportRadius / Real(reach);
   CellGrid g;
   g.box = box;
   g.supportRadius = supportRadius;
+  g.reach = reach;
   double cells = 1.0;
   for (int k = 0; k < 3; ++k) {
     const Real l = box.length[k];
@@ -58,21 +68,28 @@ CellGrid<Real> CellGrid<Real>::make(const PeriodicBox<Real>& box, Real supportRa
       if (cells > double(std::numeric_limits<Index>::max() - 2)) break;
       g.dims[k] = static_cast<int>(n);
       g.cellSize[k] = static_cast<Real>(static_cast<double>(l) / n);
-      // Rounding of l / n may fall a hair below R: then use one cell fewer.
-      if (g.cellSize[k] < supportRadius && g.dims[k] > 1) {
+      // Rounding of l / n may fall a hair below R / reach: then use one cell fewer.
+      if (g.cellSize[k] < minCell && g.dims[k] > 1) {
         --g.dims[k];
         g.cellSize[k] = static_cast<Real>(static_cast<double>(l) / g.dims[k]);
       }
       g.origin[k] = box.lower[k];
     } else {
-      const double n = std::ceil(static_cast<double>(l) / static_cast<double>(target)) + 2.0;
+      const double n = std::ceil(static_cast<double>(l) / static_cast<double>(target)) + 2.0 * reach;
       cells *= n;
       if (cells > double(std::numeric_limits<Index>::max() - 2)) break;
       g.dims[k] = static_cast<int>(n);
       g.cellSize[k] = target;
-      g.origin[k] = box.lower[k] - target;
+      g.origin[k] = box.lower[k] - Real(reach) * target;
     }
     g.invCellSize[k] = Real(1) / g.cellSize[k];
+  }
+  if (!(cells > double(std::numeric_limits<Index>::max() - 2))) {
+    const Real halfSkin = Real(0.5) * g.skin();
+    for (int k = 0; k < 3; ++k) {
+      const Real extent = std::abs(g.origin[k]) + Real(g.dims[k]) * g.cellSize[k];
+      g.cullMargin[k] = halfSkin + Real(1e-3) * g.cellSize[k] + Real(16) * std::numeric_limits<Real>::epsilon() * extent;
+    }
   }
   if (cells > double(std::numeric_limits<Index>::max() - 2)) {
     std::ostringstream os;

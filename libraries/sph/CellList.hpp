@@ -35,7 +35,7 @@ public:
   // cellCount() + 1 offsets (empty before the first build).
   parallel::Span<const Index> cellStart() const { return cellStart_.view(); }
 
-  // The 27-cell walk over positions in sorted order (size() entries). Throws
+  // The cell walk (CellWalkView.hpp) over positions in sorted order (size() entries). Throws
   // std::invalid_argument on a size mismatch.
   CellWalkView<Real> view(parallel::Span<const Vec3<Real>> sortedPositions) const;
 

@@ -10,11 +10,18 @@
 // move up to skin/2 between sorts and every pair within R is still found
 // (NeighbourSearch::needsResort).
 //
+// Which cells: the (2 reach + 1)^3 block around the particle's cell (CellGrid::reach,
+// neighbourCells), less the cells that lie farther than R from the particle: per axis the
+// gap between the particle and the cell's slab, less the grid's cullMargin (half the skin:
+// a neighbour may have left its cell by that much since the sort; and a rounding
+// allowance), summed in squares over the three axes. A periodic axis with fewer than
+// 2 reach + 1 cells culls nothing along it.
+//
 // Order: cells in increasing linear index (z, then y, then x ascending, each axis's cells
-// deduplicated for periodic axes of fewer than 3 cells: CellGrid::neighbourCells), and
-// within a cell in sorted order. Because sorted order IS ascending key order, j comes out
-// in ascending sorted-array index, the same order as the CSR list. Runs of cells adjacent
-// along x are contiguous in the sorted arrays and are read as one range.
+// deduplicated for periodic axes of fewer than 2 reach + 1 cells), and within a cell in
+// sorted order. Because sorted order IS ascending key order, j comes out in ascending
+// sorted-array index, the same order as the CSR list. Runs of cells adjacent along x are
+// contiguous in the sorted arrays and are read as one range.
 #include "parallel/Index.hpp"
 #include "parallel/Macros.hpp"
 #include "parallel/Span.hpp"
@@ -58,28 +65,70 @@ struct CellWalkView {
   }
 
 private:
+  // The gap along axis k between x (at t past the lower face of its cell c) and the cell
+  // at `offset` from c, less the cull margin; 0 when it cannot be told (offsetUnknown).
+  GCSPH_HD Real gap(int k, Real t, int offset) const
+  {
+    if (offset == CellGrid<Real>::offsetUnknown) return Real(0);
+    const Real a = grid.cellSize[k];
+    const Real lo = Real(offset) * a;
+    Real g = lo - t;
+    if (t - (lo + a) > g) g = t - (lo + a);
+    g -= grid.cullMargin[k];
+    return g > Real(0) ? g : Real(0);
+  }
+
   template <class F>
   GCSPH_HD void walk(const int c[3], const Vec3<Real>& x, Index self, F& f) const
   {
     if (cellStart.size() == 0) return;  // no particles: the list was never filled
-    int cx[3], cy[3], cz[3];
-    const int nx = grid.neighbourCells(0, c[0], cx);
-    const int ny = grid.neighbourCells(1, c[1], cy);
-    const int nz = grid.neighbourCells(2, c[2], cz);
+    constexpr int m = CellGrid<Real>::maxNeighbourCells;
+    int cx[m], cy[m], cz[m], ox[m], oy[m], oz[m];
+    const int nx = grid.neighbourCells(0, c[0], cx, ox);
+    const int ny = grid.neighbourCells(1, c[1], cy, oy);
+    const int nz = grid.neighbourCells(2, c[2], cz, oz);
+    // x's place in its cell per axis (minimum image on periodic axes: x may have wrapped
+    // since the sort that put it in c).
+    Real t[3];
+    for (int k = 0; k < 3; ++k) {
+      Real d = x[k] - (grid.origin[k] + Real(c[k]) * grid.cellSize[k]);
+      if (grid.box.periodic[k]) {
+        const Real l = grid.box.length[k];
+        if (d > Real(0.5) * l) d -= l;
+        if (d < Real(-0.5) * l) d += l;
+      }
+      t[k] = d;
+    }
+    const Real r2 = radius2;
     for (int a = 0; a < nz; ++a) {
+      const Real gz = gap(2, t[2], oz[a]);
+      const Real gz2 = gz * gz;
+      if (gz2 >= r2) continue;
       for (int b = 0; b < ny; ++b) {
+        const Real gy = gap(1, t[1], oy[b]);
+        const Real gyz2 = gz2 + gy * gy;
+        if (gyz2 >= r2) continue;
         int e = 0;
         while (e < nx) {
-          // One contiguous range for a run of x-adjacent cells.
+          const Real ge = gap(0, t[0], ox[e]);
+          if (gyz2 + ge * ge >= r2) {
+            ++e;
+            continue;
+          }
+          // One contiguous range for a run of x-adjacent cells within reach.
           int last = e;
-          while (last + 1 < nx && cx[last + 1] == cx[last] + 1) ++last;
+          while (last + 1 < nx && cx[last + 1] == cx[last] + 1) {
+            const Real gl = gap(0, t[0], ox[last + 1]);
+            if (gyz2 + gl * gl >= r2) break;
+            ++last;
+          }
           const Index begin = cellStart[static_cast<Index>(grid.linear(cx[e], cy[b], cz[a]))];
           const Index end = cellStart[static_cast<Index>(grid.linear(cx[last], cy[b], cz[a])) + 1];
           for (Index j = begin; j < end; ++j) {
             if (j == self) continue;
             const Vec3<Real> rij = grid.box.minimumImage(x - positions[j]);
-            const Real r2 = norm2(rij);
-            if (r2 < radius2) f(j, rij, r2);
+            const Real rr = norm2(rij);
+            if (rr < radius2) f(j, rij, rr);
           }
           e = last + 1;
         }

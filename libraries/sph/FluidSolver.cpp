@@ -160,7 +160,8 @@ FluidSolver<Real>::FluidSolver(const parallel::Exec& exec, const FluidSolverSett
       store_(particles, exec.backend), eos_{static_cast<Real>(settings.rho0), static_cast<Real>(settings.cs),
                                             static_cast<Real>(settings.gamma)},
       kernel_(static_cast<Real>(settings.support * settings.delta0) / QuinticKernel<Real>::kappa),
-      box_(makeBox<Real>(settings)), search_(exec, box_, static_cast<Real>(settings.support * settings.delta0)),
+      box_(makeBox<Real>(settings)), search_(exec, box_, static_cast<Real>(settings.support * settings.delta0), Real(0),
+              settings.neighbourCellsPerSupport),
       ws_(exec.backend), timer_(exec, settings.profile)
 {
   const Index n = store_.size();

@@ -32,6 +32,9 @@ struct FluidSolverSettings {
   // 68 accumulators instead of 41). The same to round-off; which is faster is measured on
   // each back-end (sphSchemes velocityDerivatives ownPass | correctionPass).
   bool velocityInCorrectionPass = false;
+  // Cells of the neighbour search per support radius (CellGrid::reach: 1, 2 or 3; sphSchemes
+  // neighbourCellsPerSupport): a speed choice, the neighbours found are the same.
+  int neighbourCellsPerSupport = 2;
   // Domain box: walls on the non-periodic axes (the guard), minimum image on periodic ones.
   Vec3d lower{}, upper{};
   std::array<bool, 3> periodic{false, false, false};

@@ -18,10 +18,10 @@ struct Displacement2 {
 
 template <class Real>
 NeighbourSearch<Real>::NeighbourSearch(const parallel::Exec& exec, const PeriodicBox<Real>& box, Real supportRadius,
-                                       Real skinFraction)
+                                       Real skinFraction, int cellsPerSupport)
   : exec_(exec),
     ws_(exec.backend),
-    cells_(exec.backend, CellGrid<Real>::make(box, supportRadius, skinFraction)),
+    cells_(exec.backend, CellGrid<Real>::make(box, supportRadius, skinFraction, cellsPerSupport)),
     csr_(exec.backend),
     atSort_(exec.backend)
 {

@@ -8,10 +8,10 @@
 //   search.buildCsr(store.positions());                    // stored list for this step
 //   auto csr = search.csr(store.positions());              // a neighbour view
 //
-// Re-sorting: the caller may sort every step. With skinFraction > 0 the cells are at
-// least R (1 + skinFraction) wide and needsResort(positions) says whether any particle has
+// Re-sorting: the caller may sort every step. With skinFraction > 0, reach cells are at
+// least R (1 + skinFraction) wide (CellGrid.hpp) and needsResort(positions) says whether any particle has
 // moved more than half the skin (cell size - R) since the last sort (minimum image): if
-// not, every pair within R is still in the 27 cells around each particle's sort-time cell
+// not, every pair within R is still in the cells around each particle's sort-time cell
 // (two particles closing in on each other by at most skin/2 each), so cellWalk and
 // buildCsr stay exact without a new sort. With skinFraction = 0 any motion asks for a sort.
 //
@@ -34,9 +34,13 @@ namespace gcsph::sph {
 template <class Real>
 class NeighbourSearch {
 public:
-  // Throws core::Error for a bad box or radius (CellGrid::make).
+  // cellsPerSupport: CellGrid's reach (cells of R (1 + skinFraction) / reach); 2 by
+  // default: half-width cells, whose culled walk reads 2.5 instead of 4.9 support volumes
+  // of candidates (CellGrid.hpp). Throws core::Error for a bad box, radius or reach
+  // (CellGrid::make).
+  static constexpr int defaultCellsPerSupport = 2;
   NeighbourSearch(const parallel::Exec& exec, const PeriodicBox<Real>& box, Real supportRadius,
-                  Real skinFraction = Real(0));
+                  Real skinFraction = Real(0), int cellsPerSupport = defaultCellsPerSupport);
 
   // Bins and stable-sorts the particles at `positions` (current order). Returns the
   // permutation (permutation[k] = current index of the particle for sorted slot k), valid

@@ -85,6 +85,75 @@ TEST(CellGrid, NeighbourCellsAreUniqueAndAscending)
   EXPECT_EQ(out[0], 0);
 }
 
+TEST(CellGrid, HalfWidthCellsReachTwoCellsAndKeepTheMargin)
+{
+  // reach 2: cells of at least R / 2; two of them span R, and the open axes keep a margin
+  // of R (two cells) beyond the box, as reach 1's one cell of R.
+  const auto b = test::makeBox({-1, 0, 0}, {1, 1, 0.375}, false, true, true);
+  const auto g = CellGrid<double>::make(b, 0.1, 0.0, 2);
+  EXPECT_EQ(g.reach, 2);
+  EXPECT_EQ(g.dims[0], 20 + 4);  // ceil(1 / 0.05) + 2 x 2
+  EXPECT_DOUBLE_EQ(g.origin[0], -1.1);
+  EXPECT_DOUBLE_EQ(g.cellSize[0], 0.05);
+  EXPECT_EQ(g.dims[1], 20);
+  EXPECT_EQ(g.dims[2], 7);  // floor(0.375 / 0.05)
+  EXPECT_NEAR(g.skin(), 0.0, 1e-15);
+  EXPECT_NE(g.key(Vec3d{-1.099, 0.5, 0.1}), CellGrid<double>::invalidKey);
+  EXPECT_EQ(g.key(Vec3d{-1.101, 0.5, 0.1}), CellGrid<double>::invalidKey);
+  EXPECT_NE(g.key(Vec3d{0.099, 0.5, 0.1}), CellGrid<double>::invalidKey);
+  EXPECT_EQ(g.key(Vec3d{0.101, 0.5, 0.1}), CellGrid<double>::invalidKey);
+  // The cull margin: half the skin and a rounding allowance, small against a cell.
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_GT(g.cullMargin[k], 0.0);
+    EXPECT_LT(g.cullMargin[k], 2e-3 * g.cellSize[k]);
+  }
+  const auto skinned = CellGrid<double>::make(b, 0.1, 0.2, 2);  // cells of 0.06
+  EXPECT_NEAR(skinned.skin(), 0.02, 1e-15);
+  EXPECT_NEAR(skinned.cullMargin[0], 0.01 + 6e-5, 1e-6);
+
+  int cell[CellGrid<double>::maxNeighbourCells], offset[CellGrid<double>::maxNeighbourCells];
+  // Open x: c - 2 .. c + 2, clipped, with their offsets.
+  ASSERT_EQ(g.neighbourCells(0, 0, cell, offset), 3);
+  for (int m = 0; m < 3; ++m) {
+    EXPECT_EQ(cell[m], m);
+    EXPECT_EQ(offset[m], m);
+  }
+  ASSERT_EQ(g.neighbourCells(0, 10, cell, offset), 5);
+  for (int m = 0; m < 5; ++m) {
+    EXPECT_EQ(cell[m], 8 + m);
+    EXPECT_EQ(offset[m], m - 2);
+  }
+  ASSERT_EQ(g.neighbourCells(0, 30, cell, offset), 3) << "a probe cell beyond the grid is clamped first";
+  {
+    EXPECT_EQ(cell[0], 21);
+    EXPECT_EQ(offset[0], -2);
+    EXPECT_EQ(cell[2], 23);
+  }
+  // Periodic y (20 cells): wrapped, ascending, offsets telling where each cell lies.
+  ASSERT_EQ(g.neighbourCells(1, 0, cell, offset), 5);
+  const int at0[5] = {0, 1, 2, 18, 19}, off0[5] = {0, 1, 2, -2, -1};
+  for (int m = 0; m < 5; ++m) {
+    EXPECT_EQ(cell[m], at0[m]);
+    EXPECT_EQ(offset[m], off0[m]);
+  }
+  ASSERT_EQ(g.neighbourCells(1, 19, cell, offset), 5);
+  const int at19[5] = {0, 1, 17, 18, 19}, off19[5] = {1, 2, -2, -1, 0};
+  for (int m = 0; m < 5; ++m) {
+    EXPECT_EQ(cell[m], at19[m]);
+    EXPECT_EQ(offset[m], off19[m]);
+  }
+  // A periodic axis of fewer than 5 cells: each cell once, no offsets.
+  const auto few = CellGrid<double>::make(test::makeBox({0, 0, 0}, {1, 0.2, 1}, false, true, false), 0.1, 0.0, 2);
+  ASSERT_EQ(few.dims[1], 4);
+  ASSERT_EQ(few.neighbourCells(1, 3, cell, offset), 4);
+  for (int m = 0; m < 4; ++m) {
+    EXPECT_EQ(cell[m], m);
+    EXPECT_EQ(offset[m], CellGrid<double>::offsetUnknown);
+  }
+  EXPECT_THROW(CellGrid<double>::make(b, 0.1, 0.0, 0), core::Error);
+  EXPECT_THROW(CellGrid<double>::make(b, 0.1, 0.0, 4), core::Error);
+}
+
 TEST(CellGrid, RejectsBadInput)
 {
   const auto b = test::makeBox({0, 0, 0}, {1, 0.05, 1}, false, true, false);
@@ -111,11 +180,12 @@ template <class Real>
 void walkMatchesBruteForce(Backend backend)
 {
   const Exec exec{backend};
+  for (int reach = 1; reach <= CellGrid<Real>::maxReach; ++reach)
   for (const auto& sc : test::scenarios()) {
-    SCOPED_TRACE(sc.name);
+    SCOPED_TRACE(sc.name + ", " + std::to_string(reach) + " cells per support radius");
     const auto box = test::castBox<Real>(sc.box);
     const Real radius = static_cast<Real>(sc.radius);
-    NeighbourSearch<Real> search(exec, box, radius);
+    NeighbourSearch<Real> search(exec, box, radius, Real(0), reach);
     DeviceArray<Vec3<Real>> x(backend, test::castPositions<Real>(sc.positions));
     const auto sorted = test::sortAndReorder(search, x);
     const auto view = search.cellWalk(sorted.cview());
@@ -158,7 +228,9 @@ TEST_P(CellWalk, CellRangesPartitionTheSortedParticles)
   GCSPH_SKIP_IF_UNAVAILABLE(GetParam());
   const Exec exec{GetParam()};
   const auto sc = test::scenarios()[2];
-  const auto grid = CellGrid<double>::make(sc.box, sc.radius);
+  for (int reach = 1; reach <= 2; ++reach) {
+  SCOPED_TRACE(std::to_string(reach) + " cells per support radius");
+  const auto grid = CellGrid<double>::make(sc.box, sc.radius, 0.0, reach);
   CellList<double> list(GetParam(), grid);
   parallel::Workspace ws(GetParam());
   DeviceArray<Vec3d> x(GetParam(), sc.positions);
@@ -179,6 +251,7 @@ TEST_P(CellWalk, CellRangesPartitionTheSortedParticles)
       ASSERT_EQ(keys[k], static_cast<std::uint32_t>(c));
       ASSERT_EQ(grid.key(sc.positions[perm[k]]), static_cast<std::uint32_t>(c)) << "particle binned elsewhere";
     }
+  }
   }
 }
 

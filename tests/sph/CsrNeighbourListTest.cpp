@@ -31,11 +31,12 @@ template <class Real>
 void csrMatchesBruteForce(Backend backend)
 {
   const Exec exec{backend};
+  for (int reach = 1; reach <= CellGrid<Real>::maxReach; ++reach)
   for (const auto& sc : test::scenarios()) {
-    SCOPED_TRACE(sc.name);
+    SCOPED_TRACE(sc.name + ", " + std::to_string(reach) + " cells per support radius");
     const auto box = test::castBox<Real>(sc.box);
     const Real radius = static_cast<Real>(sc.radius);
-    NeighbourSearch<Real> search(exec, box, radius);
+    NeighbourSearch<Real> search(exec, box, radius, Real(0), reach);
     DeviceArray<Vec3<Real>> x(backend, test::castPositions<Real>(sc.positions));
     const auto sorted = test::sortAndReorder(search, x);
     const auto& list = search.buildCsr(sorted.cview());
@@ -64,7 +65,7 @@ void csrMatchesBruteForce(Backend backend)
     if (backend == Backend::cuda) {
       // Same input on the CPU: same permutation, same offsets and indices (pairs at the
       // cut-off within rounding aside, which expectSamePairs tolerates above).
-      NeighbourSearch<Real> cpu(Exec::cpu(), box, radius);
+      NeighbourSearch<Real> cpu(Exec::cpu(), box, radius, Real(0), reach);
       DeviceArray<Vec3<Real>> xc(Backend::cpu, test::castPositions<Real>(sc.positions));
       const auto sortedCpu = test::sortAndReorder(cpu, xc);
       EXPECT_EQ(toHost<Real>(cpu.permutation(), Backend::cpu), toHost<Real>(search.permutation(), backend));

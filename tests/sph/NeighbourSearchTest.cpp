@@ -35,15 +35,16 @@ std::vector<Vec3<Real>> jiggle(const std::vector<Vec3<Real>>& x, const PeriodicB
 }
 
 template <class Real>
-void skinKeepsPairsExact(Backend backend)
+void skinKeepsPairsExact(Backend backend, int reach)
 {
+  SCOPED_TRACE(std::to_string(reach) + " cells per support radius");
   const Exec exec{backend};
   // Periodic x and y (wrapping across the faces between sorts), open z with particles
   // kept well inside.
   const auto box64 = test::makeBox({0, 0, 0}, {1, 0.8, 0.6}, true, true, false);
   const auto box = test::castBox<Real>(box64);
   const Real radius = Real(0.1);
-  NeighbourSearch<Real> search(exec, box, radius, Real(0.2));
+  NeighbourSearch<Real> search(exec, box, radius, Real(0.2), reach);
   const Real skin = search.grid().skin();
   ASSERT_GE(skin, Real(0.02) * Real(0.999));
 
@@ -87,13 +88,13 @@ void skinKeepsPairsExact(Backend backend)
 TEST_P(NeighbourSearchTest, SkinKeepsPairsExactFloat)
 {
   GCSPH_SKIP_IF_UNAVAILABLE(GetParam());
-  skinKeepsPairsExact<float>(GetParam());
+  for (int reach = 1; reach <= 3; ++reach) skinKeepsPairsExact<float>(GetParam(), reach);
 }
 
 TEST_P(NeighbourSearchTest, SkinKeepsPairsExactDouble)
 {
   GCSPH_SKIP_IF_UNAVAILABLE(GetParam());
-  skinKeepsPairsExact<double>(GetParam());
+  for (int reach = 1; reach <= 3; ++reach) skinKeepsPairsExact<double>(GetParam(), reach);
 }
 
 TEST_P(NeighbourSearchTest, WithoutSkinAnyMotionAsksForASort)

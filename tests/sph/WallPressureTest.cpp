@@ -164,7 +164,9 @@ TEST_F(Hydrostatic, ViscousTermFromTheWallTheFluidMeanOrNone)
   }
   EXPECT_GT(walls, 700);
   sweep({0, 0, 0}, sph::WallViscousTerm::none);
-  for (Index i = 0; i < n; ++i)
-    if (cv.kind[i] == particles::ParticleKind::wall)
+  for (Index i = 0; i < n; ++i) {
+    if (cv.kind[i] == particles::ParticleKind::wall) {
       ASSERT_EQ(pOut.view()[i], 0.0) << i;
+    }
+  }
 }

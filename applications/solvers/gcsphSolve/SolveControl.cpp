@@ -82,7 +82,7 @@ SolveControl readSolveControl(const CaseDictionaries& d)
   const core::Dictionary& s = d.sphSchemes;
   s.checkKeys({"kernel", "support", "gradientCorrection", "laplacianCorrection", "massCorrection", "shifting",
                "courantFactor", "expectedMaxSpeed", "minEigenRatioB", "minPivotRatioBhat", "wallViscousTerm",
-               "velocityDerivatives"});
+               "velocityDerivatives", "neighbourCellsPerSupport"});
   s.getEnumOrDefault("kernel", {"quintic"}, "quintic");
   c.fluid.support = s.getOrDefault<double>("support", 3.0);
   positive(s, "support", c.fluid.support);
@@ -114,6 +114,13 @@ SolveControl readSolveControl(const CaseDictionaries& d)
   // the same to round-off, a choice of speed per back-end.
   c.fluid.velocityInCorrectionPass =
       s.getEnumOrDefault("velocityDerivatives", {"ownPass", "correctionPass"}, "ownPass") == "correctionPass";
+  // Cells of the neighbour search per support radius (sph/CellGrid.hpp): speed only.
+  c.fluid.neighbourCellsPerSupport = s.getOrDefault<int>("neighbourCellsPerSupport", 2);
+  if (c.fluid.neighbourCellsPerSupport < 1 || c.fluid.neighbourCellsPerSupport > 3)
+    throw core::FatalIOError(s.findEntry("neighbourCellsPerSupport")->where,
+                             "neighbourCellsPerSupport must be 1, 2 or 3 (cells of the neighbour search per support "
+                             "radius; 2, the default, is the fastest measured)",
+                             "neighbourCellsPerSupport");
   const double courant = s.getOrDefault<double>("courantFactor", 0.1);
   c.fluid.correction.minEigenRatioB = s.getOrDefault<double>("minEigenRatioB", 1e-3);
   c.fluid.correction.minPivotRatioBhat = s.getOrDefault<double>("minPivotRatioBhat", 1e-5);
