@@ -2,7 +2,11 @@
 # Builds the binaries for the GPU machine (preset cuda-device: CUDA back-end, no VTK or
 # assimp, Boost/libstdc++ static) and gathers the test, benchmark and application
 # executables, stripped, in .device-carry/ (git-ignored), which the device call carries,
-# with the OpenMP runtime beside them (the GPU machine's may be missing).
+# with the OpenMP runtime beside them (the GPU machine's may be missing), and packs that
+# folder into .device-carry.tar.xz (git-ignored, ~8 times smaller: the folder alone is
+# larger than the 64 MiB a device call carries with the tree). A device call carries the
+# archive and unpacks it first:
+#   run(command: "tar xJf .device-carry.tar.xz && tests/gpu/runOnDevice.sh", carry: [".device-carry.tar.xz"])
 # Usage: tests/gpu/prepareDeviceCarry.sh
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -12,12 +16,13 @@ cmake --preset cuda-device > /dev/null
 targets=(gcsphSolve gcsphFillFluid gcsphDictionary gcsphCheckParticles gcsphMeshSolids gcsphSample deviceBandwidth
          gcsphCloudIOTest gcsphNeighbourSearchTests gcsphParticleStoreTest parallelSumByKeyTest
          parallelTests solidsCoupledSolverTest solidsCouplingKernelsTest sphFluidStepTest
-         sphOperatorsTest sphSolverTest ${GCSPH_DEVICE_EXTRA_TARGETS:-})
+         sphOperatorsTest sphSolverTest gcsphOperatorBenchmark gcsphNeighbourBenchmark gcsphParallelBenchmark
+         ${GCSPH_DEVICE_EXTRA_TARGETS:-})
 cmake --build --preset cuda-device -j "${GCSPH_JOBS:-2}" --target "${targets[@]}"
 rm -rf .device-carry && mkdir -p .device-carry/bin .device-carry/lib
 build=build/cuda-device
-# The built targets: the tests with device code (a .nv_fatbin section; the host-only tests run
-# in CI, and the carry must stay under the device tool's 64 MiB) and the applications
+# The built targets: the tests and benchmarks with device code (a .nv_fatbin section; the
+# host-only tests run in CI) and the applications
 # (gcsphMeshSolids: the cases with bodies of tests/stability are pre-processed there).
 for t in "${targets[@]}"; do
     f=$(find "$build/bin" "$build/tests" -type f -executable -name "$t" | head -n 1)
@@ -32,3 +37,5 @@ cp "$(g++ -print-file-name=libgomp.so.1)" .device-carry/lib/
 # Google Benchmark is a shared library in Debian; the GPU machine has none.
 cp -L /lib/x86_64-linux-gnu/libbenchmark.so.1debian .device-carry/lib/
 du -sh .device-carry
+tar cJf .device-carry.tar.xz .device-carry
+ls -l .device-carry.tar.xz
