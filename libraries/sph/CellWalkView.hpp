@@ -29,11 +29,15 @@
 #include "sph/CellGrid.hpp"
 
 #include <cstdint>
+#include <stdexcept>
 
 namespace gcsph::sph {
 
-template <class Real>
+// AnyPeriodic: as CsrNeighbourView's (false: a box without periodic axes, no minimum image
+// in the candidate loop; withoutPeriodicAxes()).
+template <class Real, bool AnyPeriodic = true>
 struct CellWalkView {
+  static constexpr bool anyPeriodic = AnyPeriodic;
   CellGrid<Real> grid{};
   parallel::Span<const Vec3<Real>> positions{};  // sorted order
   parallel::Span<const std::uint32_t> keys{};    // cell of each sorted particle, ascending
@@ -41,6 +45,13 @@ struct CellWalkView {
   Real radius2 = 0;                              // R^2
 
   GCSPH_HD Index size() const { return positions.size(); }
+
+  CellWalkView<Real, false> withoutPeriodicAxes() const
+  {
+    if (grid.box.anyPeriodic())
+      throw std::logic_error("CellWalkView::withoutPeriodicAxes: the box has a periodic axis; use the general view");
+    return CellWalkView<Real, false>{grid, positions, keys, cellStart, radius2};
+  }
 
   // f(j, rij, r2) for every j != i with r2 = |rij|^2 < R^2, rij = x_i - x_j (minimum image).
   template <class F>
@@ -92,7 +103,7 @@ private:
     Real t[3];
     for (int k = 0; k < 3; ++k) {
       Real d = x[k] - (grid.origin[k] + Real(c[k]) * grid.cellSize[k]);
-      if (grid.box.periodic[k]) {
+      if (AnyPeriodic && grid.box.periodic[k]) {
         const Real l = grid.box.length[k];
         if (d > Real(0.5) * l) d -= l;
         if (d < Real(-0.5) * l) d += l;
@@ -126,7 +137,8 @@ private:
           const Index end = cellStart[static_cast<Index>(grid.linear(cx[last], cy[b], cz[a])) + 1];
           for (Index j = begin; j < end; ++j) {
             if (j == self) continue;
-            const Vec3<Real> rij = grid.box.minimumImage(x - positions[j]);
+            Vec3<Real> rij = x - positions[j];
+            if constexpr (AnyPeriodic) rij = grid.box.minimumImage(rij);
             const Real rr = norm2(rij);
             if (rr < radius2) f(j, rij, rr);
           }

@@ -11,14 +11,14 @@
 namespace gcsph::sph {
 
 namespace {
-template <class Real>
+template <class Walk>
 struct CountNeighbours {
-  CellWalkView<Real> walk;
+  Walk walk;
   parallel::Span<Index> counts;
   GCSPH_HD void operator()(Index i) const
   {
     Index c = 0;
-    walk.forEachNeighbour(i, [&c](Index, const Vec3<Real>&, Real) { ++c; });
+    walk.forEachNeighbour(i, [&c](Index, const auto&, auto) { ++c; });
     counts[i] = c;
   }
 };
@@ -28,16 +28,16 @@ struct Widen {
   GCSPH_HD std::int64_t operator()(Index i) const { return static_cast<std::int64_t>(counts[i]); }
 };
 
-template <class Real>
+template <class Walk>
 struct FillNeighbours {
-  CellWalkView<Real> walk;
+  Walk walk;
   parallel::Span<const Index> offsets;
   parallel::Span<Index> indices;
   GCSPH_HD void operator()(Index i) const
   {
     Index k = offsets[i];
     const parallel::Span<Index> out = indices;
-    walk.forEachNeighbour(i, [&k, out](Index j, const Vec3<Real>&, Real) { out[k++] = j; });
+    walk.forEachNeighbour(i, [&k, out](Index j, const auto&, auto) { out[k++] = j; });
   }
 };
 }  // namespace
@@ -49,7 +49,17 @@ CsrNeighbourList<Real>::CsrNeighbourList(parallel::Backend space) : offsets_(spa
 
 template <class Real>
 void CsrNeighbourList<Real>::build(const parallel::Exec& exec, const CellWalkView<Real>& walk,
-                                   parallel::Workspace& ws)
+                                   parallel::Workspace& ws, bool specialise)
+{
+  if (specialise && !walk.grid.box.anyPeriodic())
+    buildWith(exec, walk.withoutPeriodicAxes(), ws);
+  else
+    buildWith(exec, walk, ws);
+}
+
+template <class Real>
+template <class Walk>
+void CsrNeighbourList<Real>::buildWith(const parallel::Exec& exec, const Walk& walk, parallel::Workspace& ws)
 {
   const Index n = walk.size();
   box_ = walk.grid.box;
@@ -57,7 +67,7 @@ void CsrNeighbourList<Real>::build(const parallel::Exec& exec, const CellWalkVie
   // Pass 1: counts into offsets[0..n), offsets[n] = 0, so that the in-place exclusive scan
   // leaves offsets[n] = total.
   parallel::fill(exec, parallel::Span<Index>{offsets_.data() + n, 1}, Index(0));
-  parallel::parallelFor(exec, n, CountNeighbours<Real>{walk, offsets_.view()});
+  parallel::parallelFor(exec, n, CountNeighbours<Walk>{walk, offsets_.view()});
   const std::int64_t total =
       parallel::reduceSum<std::int64_t>(exec, n, Widen{parallel::Span<const Index>{offsets_.data(), n}}, ws);
   try {
@@ -71,7 +81,7 @@ void CsrNeighbourList<Real>::build(const parallel::Exec& exec, const CellWalkVie
   parallel::exclusiveScan(exec, offsets_.cview(), offsets_.view(), ws);
   // Pass 2: fill.
   indices_.resize(pairs_);
-  parallel::parallelFor(exec, n, FillNeighbours<Real>{walk, offsets_.cview(), indices_.view()});
+  parallel::parallelFor(exec, n, FillNeighbours<Walk>{walk, offsets_.cview(), indices_.view()});
 }
 
 template <class Real>

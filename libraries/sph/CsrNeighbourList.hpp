@@ -25,8 +25,11 @@ public:
   explicit CsrNeighbourList(parallel::Backend space);
 
   // The list of the particles (and positions) of `walk`. Throws core::Error when the
-  // pairs would overflow int32 offsets.
-  void build(const parallel::Exec& exec, const CellWalkView<Real>& walk, parallel::Workspace& ws);
+  // pairs would overflow int32 offsets. specialise: a box without periodic axes walks
+  // without the minimum image (CellWalkView<Real, false>: the same list); false, the
+  // general walk whatever the box (the general path of the benchmarks).
+  void build(const parallel::Exec& exec, const CellWalkView<Real>& walk, parallel::Workspace& ws,
+             bool specialise = true);
 
   // total as an int32 pair count, or a core::Error when it exceeds 2^31 - 1.
   static Index checkedPairCount(std::int64_t total, Index particles);
@@ -41,6 +44,9 @@ public:
   CsrNeighbourView<Real> view(parallel::Span<const Vec3<Real>> sortedPositions) const;
 
 private:
+  template <class Walk>
+  void buildWith(const parallel::Exec& exec, const Walk& walk, parallel::Workspace& ws);
+
   PeriodicBox<Real> box_{};
   parallel::DeviceArray<Index> offsets_;
   parallel::DeviceArray<Index> indices_;

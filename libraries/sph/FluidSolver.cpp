@@ -193,7 +193,14 @@ template <class Real> void FluidSolver<Real>::partitionFluidFirst()
 
 template <class Real> void FluidSolver<Real>::evaluateRates()
 {
-  const CsrNeighbourView<Real>& nv = nv_;
+  if (nonPeriodicPath())
+    evaluateRatesOn(nv_.withoutPeriodicAxes());
+  else
+    evaluateRatesOn(nv_);
+}
+
+template <class Real> template <class NV> void FluidSolver<Real>::evaluateRatesOn(const NV& nv)
+{
   const Index n = store_.size();
   const ParticleRange all = ParticleRange::all(n);
   auto v = store_.view();
@@ -279,7 +286,7 @@ template <class Real> void FluidSolver<Real>::buildNeighbours()
 {
   timer_.mark("neighbour list (CSR)");
   const auto positions = store_.position().cview();
-  search_.buildCsr(positions);
+  search_.buildCsr(positions, settings_.specialisedKernels);
   nv_ = search_.csr(positions);
   timer_.mark("integration");
   copyArray(exec_, u0_, store_.velocity());
@@ -316,6 +323,14 @@ template <class Real> void FluidSolver<Real>::shiftParticles()
 {
   if (!(settings_.beta > 0))
     return;
+  if (nonPeriodicPath())
+    shiftParticlesOn(nv_.withoutPeriodicAxes());
+  else
+    shiftParticlesOn(nv_);
+}
+
+template <class Real> template <class NV> void FluidSolver<Real>::shiftParticlesOn(const NV& nv)
+{
   const Index n = store_.size();
   const Real dt = static_cast<Real>(settings_.dt);
   auto v = store_.view();
@@ -332,7 +347,7 @@ template <class Real> void FluidSolver<Real>::shiftParticles()
                                 box_};
   // The step's list at the moved positions (nv_ reads the store's positions): direct pairs
   // and mirror images in one walk of it (Shifting.hpp says why that finds every image).
-  parallel::parallelFor(exec_, n, ShiftingDisplacement<Real, CsrNeighbourView<Real>>{nv_, in, shift_.view()});
+  parallel::parallelFor(exec_, n, ShiftingDisplacement<Real, NV>{nv, in, shift_.view()});
   parallel::parallelFor(exec_, n,
                         ShiftingApply<Real>{c.kind, shift_.cview(), gradU_.cview(), gradP_.cview(), eos_, v.position,
                                             v.velocity, v.rho, v.p});

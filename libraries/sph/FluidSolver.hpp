@@ -116,8 +116,15 @@ public:
   const parallel::Exec& exec() const { return exec_; }
   EquationOfState<Real> equationOfState() const { return eos_; }
 
+  // The specialised path (FluidSolverSettings::specialisedKernels) for this box: no
+  // periodic axis, so the neighbour build and the step's passes go without the minimum
+  // image. false: the general path.
+  bool nonPeriodicPath() const { return settings_.specialisedKernels && !box_.anyPeriodic(); }
+
 private:
   void partitionFluidFirst();
+  template <class NV> void evaluateRatesOn(const NV& nv);
+  template <class NV> void shiftParticlesOn(const NV& nv);
 
   parallel::Exec exec_;
   FluidSolverSettings settings_;

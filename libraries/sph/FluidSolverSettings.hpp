@@ -35,6 +35,11 @@ struct FluidSolverSettings {
   // Cells of the neighbour search per support radius (CellGrid::reach: 1, 2 or 3; sphSchemes
   // neighbourCellsPerSupport): a speed choice, the neighbours found are the same.
   int neighbourCellsPerSupport = 2;
+  // Kernels specialised on the scene (issue 7; sphSchemes specialisedKernels yes | no): a
+  // box without periodic axes runs the neighbour build and every pass of the step without
+  // the minimum image (CsrNeighbourView<Real, false>); bit for bit the general path's
+  // result. false: the general path (the benchmark's baseline).
+  bool specialisedKernels = true;
   // Domain box: walls on the non-periodic axes (the guard), minimum image on periodic ones.
   Vec3d lower{}, upper{};
   std::array<bool, 3> periodic{false, false, false};

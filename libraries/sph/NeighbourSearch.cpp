@@ -56,9 +56,10 @@ CellWalkView<Real> NeighbourSearch<Real>::cellWalk(parallel::Span<const Vec3<Rea
 }
 
 template <class Real>
-const CsrNeighbourList<Real>& NeighbourSearch<Real>::buildCsr(parallel::Span<const Vec3<Real>> sortedPositions)
+const CsrNeighbourList<Real>& NeighbourSearch<Real>::buildCsr(parallel::Span<const Vec3<Real>> sortedPositions,
+                                                              bool specialise)
 {
-  csr_.build(exec_, cells_.view(sortedPositions), ws_);
+  csr_.build(exec_, cells_.view(sortedPositions), ws_, specialise);
   return csr_;
 }
 

@@ -56,7 +56,8 @@ public:
   CellWalkView<Real> cellWalk(parallel::Span<const Vec3<Real>> sortedPositions) const;
 
   // Builds the stored list from the sorted positions (count, scan, fill) and returns it.
-  const CsrNeighbourList<Real>& buildCsr(parallel::Span<const Vec3<Real>> sortedPositions);
+  // specialise: CsrNeighbourList::build's (false: the general walk whatever the box).
+  const CsrNeighbourList<Real>& buildCsr(parallel::Span<const Vec3<Real>> sortedPositions, bool specialise = true);
   // A view of the stored list; sortedPositions must be those buildCsr was given.
   CsrNeighbourView<Real> csr(parallel::Span<const Vec3<Real>> sortedPositions) const;
 

@@ -129,6 +129,29 @@ awk -v a="$(ke "$work/one")" -v b="$(ke "$work/velCorr")" 'BEGIN {d = a - b; if 
 rc=$?  # before the description's $(...) resets $?
 check "velocityDerivatives correctionPass: kinetic energy at 0.01 as ownPass's to 1e-8 ($(ke "$work/one") / $(ke "$work/velCorr"))" $rc
 
+# sphSchemes specialisedKernels (default yes): these cases have no periodic axis, so they
+# take the kernels without the minimum image; "no" takes the general ones, and the two runs
+# write the same diagnostics. neighbourCellsPerSupport 1 gives the run of the default 2 to
+# round-off (the same pairs, another order), and 4 is an error naming the key.
+grep -q "kernels specialised" "$work/one/log"; check "a case without periodic axes takes the specialised kernels" $?
+newCase "$work/general"
+setKey "$work/general/system/sphSchemes" specialisedKernels no
+"$solve" -case "$work/general" > "$work/general/log" 2>&1; check "specialisedKernels no runs" $?
+grep -q "kernels general" "$work/general/log" && cmp -s "$work/one/postProcessing/diagnostics/0/diagnostics.dat" \
+    "$work/general/postProcessing/diagnostics/0/diagnostics.dat"
+check "specialisedKernels no: the general kernels, the same diagnostics" $?
+newCase "$work/cells1"
+setKey "$work/cells1/system/sphSchemes" neighbourCellsPerSupport 1
+"$solve" -case "$work/cells1" > "$work/cells1/log" 2>&1; check "neighbourCellsPerSupport 1 runs" $?
+awk -v a="$(ke "$work/one")" -v b="$(ke "$work/cells1")" 'BEGIN {d = a - b; if (d < 0) d = -d; exit !(a > 0 && d <= 1e-8 * a)}'
+rc=$?
+check "neighbourCellsPerSupport 1: kinetic energy at 0.01 as 2's to 1e-8 ($(ke "$work/one") / $(ke "$work/cells1"))" $rc
+newCase "$work/cells4"
+setKey "$work/cells4/system/sphSchemes" neighbourCellsPerSupport 4
+"$solve" -case "$work/cells4" > "$work/cells4/log" 2>&1; rc=$?
+[ $rc -ne 0 ] && grep -q "neighbourCellsPerSupport" "$work/cells4/log" && grep -q "sphSchemes" "$work/cells4/log"
+check "neighbourCellsPerSupport 4 is an error naming the key and the file" $?
+
 # sphSchemes shifting/boundaries: mirror (default) or the boundary particles in (17).
 newCase "$work/shiftLayer"
 sed -i 's/boundaries .*/boundaries particles;/' "$work/shiftLayer/system/sphSchemes"

@@ -21,14 +21,17 @@
 # build (positions twice, the list written) and the sort (every field gathered, ~250 B).
 # Neighbours per particle: 4/3 pi s^3 - 1 for support s delta0. Neighbour data is assumed
 # to come from cache (particles sorted by cell), so this is a floor, not a model.
-# The specialised/general ratio of issue 7 has no column yet: the kernels are not
-# specialised on the scene's features (every run takes the general path).
+# Then the variants, each measured twice in turn (A B A B) on the 10^6 float support 3
+# cavity: the kernels specialised on the scene against the general path on the paper's
+# cavity (symmetry planes on z, no periodic axis: sphSchemes specialisedKernels yes | no),
+# and the neighbour search's cells per support radius 2 against 1 (the table's periodic
+# cavity: neighbourCellsPerSupport); each with the ratio of the means.
 # Usage: tests/benchmarks/solverBenchmark.sh BIN_DIR
 # Environment: STEPS (100), SIZES (fluid particles, "1e5 1e6 4e6"), PRECISIONS ("float
 # double"), SUPPORTS ("3 2.4"), OUT (logs; default a temporary folder), CHECK (1: run step 2),
 # BACKEND (cuda; cpu runs the same table on the host, e.g. to try the script out),
 # VELOCITY_DERIVATIVES (sphSchemes velocityDerivatives: ownPass | correctionPass; default
-# the tutorial's).
+# the tutorial's), VARIANT_SIZE (fluid particles of the variants, 1e6; 0 skips them).
 set -uo pipefail
 [ $# -ge 1 ] || { sed -n 2,28p "$0"; exit 2; }
 bin=$(cd "$1" && pwd)
@@ -49,31 +52,40 @@ fi
 
 rows=()
 work=$(mktemp -d)
-for size in ${SIZES:-1e5 1e6 4e6}; do
+# runCavity NAME SIZE PRECISION SUPPORT [FILE:KEY=VALUE...]: fills and runs the cavity;
+# sets ms (per step over all stages), particles and bpp (device bytes per particle).
+runCavity() {
+    local name=$1 size=$2 precision=$3 support=$4 n delta0 c log kv
+    shift 4
     # n x n x n/10 lattice sites in the 1 x 1 x 0.1 cavity: n a multiple of 10 near (10 N)^(1/3).
     n=$(awk -v N="$size" 'BEGIN { n = 10 * int(exp(log(10 * N) / 3) / 10 + 0.5); print n }')
     delta0=$(awk -v n="$n" 'BEGIN { printf "%.15g", 1 / n }')
+    c=$work/$name
+    rm -rf "$c" && cp -r "$root/tutorials/cavity" "$c"
+    set_() { "$bin/gcsphDictionary" "$c/$1" -entry "$2" -set "$3" > /dev/null; }
+    set_ system/particleDict delta0 "$delta0"
+    set_ system/sphSchemes support "$support"
+    set_ system/controlDict precision "$precision"
+    set_ system/controlDict backend "$backend"
+    set_ system/controlDict writeVTK no
+    [ -z "${VELOCITY_DERIVATIVES:-}" ] || set_ system/sphSchemes velocityDerivatives "$VELOCITY_DERIVATIVES"
+    for kv in "$@"; do set_ "${kv%%:*}" "$(echo "${kv#*:}" | cut -d= -f1)" "${kv#*=}"; done
+    # (24) with courantFactor 0.1, cs 10, expected max speed 1: dt = 0.1 delta0 / 11.
+    set_ system/controlDict endTime "$(awk -v d="$delta0" -v s="$steps" 'BEGIN { printf "%.12g", s * 0.1 * d / 11 }')"
+    set_ system/controlDict writeInterval 1000
+    ms=nan particles=0 bpp=-
+    "$bin/gcsphFillFluid" -case "$c" -noBanner > "$out/$name-fill.log" 2>&1 || { status=1; tail -3 "$out/$name-fill.log"; return; }
+    log=$out/$name-solve.log
+    "$bin/gcsphSolve" -case "$c" -profile -noBanner > "$log" 2>&1 || { status=1; tail -3 "$log"; }
+    particles=$(grep -oE '[0-9]+ particles \(' "$log" | head -1 | grep -oE '^[0-9]+')
+    ms=$(grep -E '^ +all stages' "$log" | awk '{print $4}')
+    bpp=$(grep -oE '[0-9]+ bytes per particle' "$log" | grep -oE '^[0-9]+')
+    rm -rf "$c"
+}
+for size in ${SIZES:-1e5 1e6 4e6}; do
     for precision in ${PRECISIONS:-float double}; do
         for support in ${SUPPORTS:-3 2.4}; do
-            name=cavity-$n-$precision-$support
-            c=$work/$name
-            rm -rf "$c" && cp -r "$root/tutorials/cavity" "$c"
-            set_() { "$bin/gcsphDictionary" "$c/$1" -entry "$2" -set "$3" > /dev/null; }
-            set_ system/particleDict delta0 "$delta0"
-            set_ system/sphSchemes support "$support"
-            set_ system/controlDict precision "$precision"
-            set_ system/controlDict backend "$backend"
-            set_ system/controlDict writeVTK no
-            [ -z "${VELOCITY_DERIVATIVES:-}" ] || set_ system/sphSchemes velocityDerivatives "$VELOCITY_DERIVATIVES"
-            # (24) with courantFactor 0.1, cs 10, expected max speed 1: dt = 0.1 delta0 / 11.
-            set_ system/controlDict endTime "$(awk -v d="$delta0" -v s="$steps" 'BEGIN { printf "%.12g", s * 0.1 * d / 11 }')"
-            set_ system/controlDict writeInterval 1000
-            "$bin/gcsphFillFluid" -case "$c" -noBanner > "$out/$name-fill.log" 2>&1 || { status=1; tail -3 "$out/$name-fill.log"; continue; }
-            log=$out/$name-solve.log
-            "$bin/gcsphSolve" -case "$c" -profile -noBanner > "$log" 2>&1 || { status=1; tail -3 "$log"; }
-            particles=$(grep -oE '[0-9]+ particles \(' "$log" | head -1 | grep -oE '^[0-9]+')
-            ms=$(grep -E '^ +all stages' "$log" | awk '{print $4}')
-            bpp=$(grep -oE '[0-9]+ bytes per particle' "$log" | grep -oE '^[0-9]+')
+            runCavity "cavity-$size-$precision-$support" "$size" "$precision" "$support"
             rows+=("$(awk -v N="${particles:-0}" -v p="$precision" -v s="$support" -v ms="${ms:-nan}" -v b="${bpp:--}" -v g="$gbs" 'BEGIN {
                 nb = 4 / 3 * 3.14159265 * s * s * s - 1; list = 4 + 4 * nb
                 stage = list + 124 + list + 88 + list + 56 + 0.1 * list + 60
@@ -81,13 +93,37 @@ for size in ${SIZES:-1e5 1e6 4e6}; do
                 floorMs = N * bytes / (g * 1e9) * 1e3
                 printf "| %d | %s | %s | %.4g | %.3g | %s | %.0f | %.3f | %.1f %% |", N, p, s, ms, N / (ms * 1e-3), b, bytes, floorMs, 100 * floorMs / ms }')")
             echo "${rows[-1]}"  # as it comes, in case the run is cut short
-            rm -rf "$c"
         done
     done
 done
-rm -rf "$work"
 echo "== cavity, full scheme, $steps steps (device time over all stages of gcsphSolve -profile), velocityDerivatives ${VELOCITY_DERIVATIVES:-as the tutorial}"
 echo "| particles (fluid + boundary) | precision | support [delta0] | ms per step | particle-steps/s | device bytes per particle | floor bytes per particle-step | floor ms per step | fraction of the floor |"
 echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
 printf '%s\n' "${rows[@]}"
+
+# The variants: A B A B, then the ratio of the means (B / A: above 1, A is faster).
+vsize=${VARIANT_SIZE:-1e6}
+variant() { # title, A label, B label, then A's settings, "--", B's settings
+    local title=$1 la=$2 lb=$3 a=() b=() k msA=() msB=()
+    shift 3
+    while [ $# -gt 0 ] && [ "$1" != -- ]; do a+=("$1"); shift; done
+    shift
+    b=("$@")
+    for k in 1 2; do
+        runCavity "variant-a$k" "$vsize" float 3 "${a[@]}"; msA+=("$ms")
+        runCavity "variant-b$k" "$vsize" float 3 "${b[@]}"; msB+=("$ms")
+    done
+    echo "| $title, $particles particles | $la ${msA[*]} ms | $lb ${msB[*]} ms | $(awk -v a1="${msA[0]}" -v a2="${msA[1]}" -v b1="${msB[0]}" -v b2="${msB[1]}" 'BEGIN { printf "%.3f", (b1 + b2) / (a1 + a2) }') |"
+}
+if [ "$vsize" != 0 ]; then
+    echo "== variants: float, support 3, $steps steps each, A B A B (ms per step over all stages)"
+    echo "| case | A | B | B / A |"
+    echo "| --- | --- | --- | --- |"
+    sym=(constant/boundaryConditions:zMin/type=symmetry constant/boundaryConditions:zMax/type=symmetry)
+    variant "paper's cavity (symmetry z)" specialised general "${sym[@]}" system/sphSchemes:specialisedKernels=yes \
+        -- "${sym[@]}" system/sphSchemes:specialisedKernels=no
+    variant "cavity (periodic z)" "2 cells/R" "1 cell/R" system/sphSchemes:neighbourCellsPerSupport=2 \
+        -- system/sphSchemes:neighbourCellsPerSupport=1
+fi
+rm -rf "$work"
 exit $status

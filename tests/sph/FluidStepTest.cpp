@@ -3,7 +3,8 @@
 // rest; the cavity at delta0 = 0.05 (20 x 20 x 2) runs 200 steps stably and the lid
 // drives a flow of the right sign; a run split in two equals one run bit for bit; the
 // velocity derivatives inside the correction pass give the run of their own pass to
-// round-off; a boundary pressure past the tensile limit of (4) stops the run naming that
+// round-off; the kernels specialised on a box without periodic axes give the general
+// path's run bit for bit; a boundary pressure past the tensile limit of (4) stops the run naming that
 // particle.
 #include "FluidStepTestSupport.hpp"
 #include "common/Backends.hpp"
@@ -206,6 +207,50 @@ TEST_P(FluidStep, VelocityDerivativesInTheCorrectionPassGiveTheSameRun)
   EXPECT_LT(du, 1e-10) << "lid speed 1";
   EXPECT_LT(dp, 1e-10 * pScale);
   EXPECT_GT(maxFluidSpeed(a), 0.02) << "the lid must have set the fluid moving";
+}
+
+// The kernels specialised on the scene (FluidSolverSettings::specialisedKernels): the cavity
+// between symmetry planes has no periodic axis, so its step goes without the minimum image;
+// 20 steps equal the general path's bit for bit, and the run moved. A periodic box, or the
+// setting off, takes the general path.
+TEST_P(FluidStep, SpecialisedKernelsGiveTheGeneralPathsRunBitwise)
+{
+  using Real = double;
+  const parallel::Exec exec = this->exec();
+  const double delta0 = 0.1;
+  const geometry::BoxDomain d = cavity({0.6, 0.6, 0.6});
+  sph::FluidSolverSettings s = cavitySettings(d, delta0);
+  const test::Store start = test::boxStore(d, delta0, 1000);
+  sph::FluidSolver<Real> specialised(exec, s, start);
+  s.specialisedKernels = false;
+  sph::FluidSolver<Real> general(exec, s, start);
+  ASSERT_TRUE(specialised.nonPeriodicPath());
+  ASSERT_FALSE(general.nonPeriodicPath());
+  for (int k = 0; k < 20; ++k) {
+    specialised.step();
+    general.step();
+  }
+  const test::Store a(specialised.store(), parallel::Backend::cpu), b(general.store(), parallel::Backend::cpu);
+  ASSERT_EQ(a.size(), b.size());
+  const auto ca = a.cview(), cb = b.cview();
+  const auto same = [](const auto& x, const auto& y, Index n) {
+    return std::memcmp(x.data(), y.data(), n * sizeof(x[0])) == 0;
+  };
+  EXPECT_TRUE(same(ca.position, cb.position, a.size()));
+  EXPECT_TRUE(same(ca.velocity, cb.velocity, a.size()));
+  EXPECT_TRUE(same(ca.rho, cb.rho, a.size()));
+  EXPECT_TRUE(same(ca.p, cb.p, a.size()));
+  double m = 0;
+  for (Index i = 0; i < a.size(); ++i)
+    if (ca.kind[i] == particles::ParticleKind::fluid)
+      m = std::max(m, double(norm(ca.velocity[i])));
+  EXPECT_GT(m, 0.02) << "the lid must have set the fluid moving";
+
+  geometry::BoxDomain periodic = d;
+  periodic.faces[4].type = periodic.faces[5].type = geometry::FaceCondition::periodic;
+  sph::FluidSolverSettings ps = cavitySettings(periodic, delta0);
+  const test::Store pstart = test::boxStore(periodic, delta0, 1000);
+  EXPECT_FALSE(sph::FluidSolver<Real>(exec, ps, pstart).nonPeriodicPath()) << "a periodic axis needs the minimum image";
 }
 
 TEST_P(FluidStep, BoundaryPastTheCavitationLimitIsNamed)

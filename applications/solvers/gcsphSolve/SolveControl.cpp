@@ -82,7 +82,7 @@ SolveControl readSolveControl(const CaseDictionaries& d)
   const core::Dictionary& s = d.sphSchemes;
   s.checkKeys({"kernel", "support", "gradientCorrection", "laplacianCorrection", "massCorrection", "shifting",
                "courantFactor", "expectedMaxSpeed", "minEigenRatioB", "minPivotRatioBhat", "wallViscousTerm",
-               "velocityDerivatives", "neighbourCellsPerSupport"});
+               "velocityDerivatives", "neighbourCellsPerSupport", "specialisedKernels"});
   s.getEnumOrDefault("kernel", {"quintic"}, "quintic");
   c.fluid.support = s.getOrDefault<double>("support", 3.0);
   positive(s, "support", c.fluid.support);
@@ -121,6 +121,8 @@ SolveControl readSolveControl(const CaseDictionaries& d)
                              "neighbourCellsPerSupport must be 1, 2 or 3 (cells of the neighbour search per support "
                              "radius; 2, the default, is the fastest measured)",
                              "neighbourCellsPerSupport");
+  // Kernels specialised on the scene (sph/FluidSolverSettings.hpp): speed only.
+  c.fluid.specialisedKernels = s.getOrDefault<bool>("specialisedKernels", true);
   const double courant = s.getOrDefault<double>("courantFactor", 0.1);
   c.fluid.correction.minEigenRatioB = s.getOrDefault<double>("minEigenRatioB", 1e-3);
   c.fluid.correction.minPivotRatioBhat = s.getOrDefault<double>("minPivotRatioBhat", 1e-5);

@@ -132,7 +132,8 @@ public:
     }
     log_.info("Time step " + num(dt, 8) + " s, " + std::to_string(nSteps) + " steps to endTime " +
               num(control_.endTime) + ", " + std::to_string(fluid().store().size()) + " particles (" +
-              std::to_string(fluid().fluidCount()) + " fluid)");
+              std::to_string(fluid().fluidCount()) + " fluid); kernels " +
+              (fluid().nonPeriodicPath() ? "specialised (no periodic axis: no minimum image)" : "general"));
     solve::WriteSchedule schedule(control_, start_.value, nSteps);
     const auto wallStart = std::chrono::steady_clock::now();
     auto lastReport = wallStart;
