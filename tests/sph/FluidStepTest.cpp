@@ -61,6 +61,23 @@ sph::FluidSolverSettings cavitySettings(const geometry::BoxDomain& d, double del
   return s;
 }
 
+// Two runs' particles equal bit for bit (positions, velocities, densities, pressures), and
+// the lid set the fluid moving.
+void expectSameStateBitwise(const test::Store& one, const test::Store& other)
+{
+  const test::Store a(one, parallel::Backend::cpu), b(other, parallel::Backend::cpu);
+  ASSERT_EQ(a.size(), b.size());
+  const auto ca = a.cview(), cb = b.cview();
+  const auto same = [](const auto& x, const auto& y, Index n) {
+    return std::memcmp(x.data(), y.data(), n * sizeof(x[0])) == 0;
+  };
+  EXPECT_TRUE(same(ca.position, cb.position, a.size()));
+  EXPECT_TRUE(same(ca.velocity, cb.velocity, a.size()));
+  EXPECT_TRUE(same(ca.rho, cb.rho, a.size()));
+  EXPECT_TRUE(same(ca.p, cb.p, a.size()));
+  EXPECT_GT(maxFluidSpeed(a), 0.02) << "the lid must have set the fluid moving";
+}
+
 } // namespace
 
 TEST_P(FluidStep, FluidAtRestStaysAtRest)
@@ -164,17 +181,7 @@ TEST_P(FluidStep, SplitRunEqualsOneRunBitwise)
   sph::FluidSolver<double> second(exec(), s, half);
   for (int k = 0; k < 10; ++k)
     second.step();
-  const test::Store a(one.store(), parallel::Backend::cpu), b(second.store(), parallel::Backend::cpu);
-  ASSERT_EQ(a.size(), b.size());
-  const auto ca = a.cview(), cb = b.cview();
-  const auto same = [](const auto& x, const auto& y, Index n) {
-    return std::memcmp(x.data(), y.data(), n * sizeof(x[0])) == 0;
-  };
-  EXPECT_TRUE(same(ca.position, cb.position, a.size()));
-  EXPECT_TRUE(same(ca.velocity, cb.velocity, a.size()));
-  EXPECT_TRUE(same(ca.rho, cb.rho, a.size()));
-  EXPECT_TRUE(same(ca.p, cb.p, a.size()));
-  EXPECT_GT(maxFluidSpeed(a), 0.02) << "the lid must have set the fluid moving";
+  expectSameStateBitwise(one.store(), second.store());
 }
 
 TEST_P(FluidStep, VelocityDerivativesInTheCorrectionPassGiveTheSameRun)
@@ -215,42 +222,27 @@ TEST_P(FluidStep, VelocityDerivativesInTheCorrectionPassGiveTheSameRun)
 // setting off, takes the general path.
 TEST_P(FluidStep, SpecialisedKernelsGiveTheGeneralPathsRunBitwise)
 {
-  using Real = double;
   const parallel::Exec exec = this->exec();
   const double delta0 = 0.1;
   const geometry::BoxDomain d = cavity({0.6, 0.6, 0.6});
   sph::FluidSolverSettings s = cavitySettings(d, delta0);
   const test::Store start = test::boxStore(d, delta0, 1000);
-  sph::FluidSolver<Real> specialised(exec, s, start);
+  sph::FluidSolver<double> specialised(exec, s, start);
   s.specialisedKernels = false;
-  sph::FluidSolver<Real> general(exec, s, start);
+  sph::FluidSolver<double> general(exec, s, start);
   ASSERT_TRUE(specialised.nonPeriodicPath());
   ASSERT_FALSE(general.nonPeriodicPath());
   for (int k = 0; k < 20; ++k) {
     specialised.step();
     general.step();
   }
-  const test::Store a(specialised.store(), parallel::Backend::cpu), b(general.store(), parallel::Backend::cpu);
-  ASSERT_EQ(a.size(), b.size());
-  const auto ca = a.cview(), cb = b.cview();
-  const auto same = [](const auto& x, const auto& y, Index n) {
-    return std::memcmp(x.data(), y.data(), n * sizeof(x[0])) == 0;
-  };
-  EXPECT_TRUE(same(ca.position, cb.position, a.size()));
-  EXPECT_TRUE(same(ca.velocity, cb.velocity, a.size()));
-  EXPECT_TRUE(same(ca.rho, cb.rho, a.size()));
-  EXPECT_TRUE(same(ca.p, cb.p, a.size()));
-  double m = 0;
-  for (Index i = 0; i < a.size(); ++i)
-    if (ca.kind[i] == particles::ParticleKind::fluid)
-      m = std::max(m, double(norm(ca.velocity[i])));
-  EXPECT_GT(m, 0.02) << "the lid must have set the fluid moving";
+  expectSameStateBitwise(specialised.store(), general.store());
 
   geometry::BoxDomain periodic = d;
   periodic.faces[4].type = periodic.faces[5].type = geometry::FaceCondition::periodic;
   sph::FluidSolverSettings ps = cavitySettings(periodic, delta0);
   const test::Store pstart = test::boxStore(periodic, delta0, 1000);
-  EXPECT_FALSE(sph::FluidSolver<Real>(exec, ps, pstart).nonPeriodicPath()) << "a periodic axis needs the minimum image";
+  EXPECT_FALSE(sph::FluidSolver<double>(exec, ps, pstart).nonPeriodicPath()) << "a periodic axis needs the minimum image";
 }
 
 TEST_P(FluidStep, BoundaryPastTheCavitationLimitIsNamed)
