@@ -29,10 +29,15 @@
 
 namespace gcsph::sph {
 
+// The cells per support radius (CellGrid::reach) of the solver and the utilities unless a
+// case says otherwise (sphSchemes neighbourCellsPerSupport); 1 to CellGrid::maxReach.
+inline constexpr int defaultCellsPerSupport = 2;
+inline constexpr int maxCellsPerSupport = 3;
+
 template <class Real>
 struct CellGrid {
   static constexpr std::uint32_t invalidKey = 0xffffffffu;
-  static constexpr int maxReach = 3;
+  static constexpr int maxReach = maxCellsPerSupport;
   static constexpr int maxNeighbourCells = 2 * maxReach + 1;  // per axis
 
   PeriodicBox<Real> box{};

@@ -2,6 +2,7 @@
 // The settings of the fluid solver (FluidSolver.hpp), resolved from the case dictionaries
 // by the application (gcsphSolve documents the keys and their defaults). SI units.
 #include "parallel/Vec3.hpp"
+#include "sph/CellGrid.hpp"
 #include "sph/CorrectionSettings.hpp"
 #include "sph/WallViscousTerm.hpp"
 
@@ -34,7 +35,7 @@ struct FluidSolverSettings {
   bool velocityInCorrectionPass = false;
   // Cells of the neighbour search per support radius (CellGrid::reach: 1, 2 or 3; sphSchemes
   // neighbourCellsPerSupport): a speed choice, the neighbours found are the same.
-  int neighbourCellsPerSupport = 2;
+  int neighbourCellsPerSupport = defaultCellsPerSupport;
   // Kernels specialised on the scene (issue 7; sphSchemes specialisedKernels yes | no): a
   // box without periodic axes runs the neighbour build and every pass of the step without
   // the minimum image (CsrNeighbourView<Real, false>); bit for bit the general path's

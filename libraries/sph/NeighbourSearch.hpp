@@ -38,7 +38,6 @@ public:
   // default: half-width cells, whose culled walk reads 2.5 instead of 4.9 support volumes
   // of candidates (CellGrid.hpp). Throws core::Error for a bad box, radius or reach
   // (CellGrid::make).
-  static constexpr int defaultCellsPerSupport = 2;
   NeighbourSearch(const parallel::Exec& exec, const PeriodicBox<Real>& box, Real supportRadius,
                   Real skinFraction = Real(0), int cellsPerSupport = defaultCellsPerSupport);
 

@@ -2,10 +2,12 @@
 
 #include "core/Error.hpp"
 #include "geometry/BoxDomainReader.hpp"
+#include "sph/CellGrid.hpp"
 #include "sph/TimeStepControl.hpp"
 
 #include <cmath>
 #include <filesystem>
+#include <string>
 
 namespace gcsph::solve {
 
@@ -115,11 +117,13 @@ SolveControl readSolveControl(const CaseDictionaries& d)
   c.fluid.velocityInCorrectionPass =
       s.getEnumOrDefault("velocityDerivatives", {"ownPass", "correctionPass"}, "ownPass") == "correctionPass";
   // Cells of the neighbour search per support radius (sph/CellGrid.hpp): speed only.
-  c.fluid.neighbourCellsPerSupport = s.getOrDefault<int>("neighbourCellsPerSupport", 2);
-  if (c.fluid.neighbourCellsPerSupport < 1 || c.fluid.neighbourCellsPerSupport > 3)
+  c.fluid.neighbourCellsPerSupport =
+      s.getOrDefault<int>("neighbourCellsPerSupport", sph::defaultCellsPerSupport);
+  if (c.fluid.neighbourCellsPerSupport < 1 || c.fluid.neighbourCellsPerSupport > sph::maxCellsPerSupport)
     throw core::FatalIOError(s.findEntry("neighbourCellsPerSupport")->where,
-                             "neighbourCellsPerSupport must be 1, 2 or 3 (cells of the neighbour search per support "
-                             "radius; 2, the default, is the fastest measured)",
+                             "neighbourCellsPerSupport must be 1 to " + std::to_string(sph::maxCellsPerSupport) +
+                                 " (cells of the neighbour search per support radius, a speed choice; default " +
+                                 std::to_string(sph::defaultCellsPerSupport) + ")",
                              "neighbourCellsPerSupport");
   // Kernels specialised on the scene (sph/FluidSolverSettings.hpp): speed only.
   c.fluid.specialisedKernels = s.getOrDefault<bool>("specialisedKernels", true);
