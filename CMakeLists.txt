@@ -38,6 +38,7 @@ if(GCSPH_ENABLE_CUDA)
 endif()
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 if(GCSPH_STATIC_RUNTIME)
   set(Boost_USE_STATIC_LIBS ON)

@@ -4,7 +4,8 @@
 # restart (endTime T in one go against T/2 then startFrom latestTime to T: the files must
 # be equal byte for byte), SIGTERM (the step finishes, the time is written, exit 0), an
 # instability (clear message, exit 1, last good time kept), bad input, and the scheme's
-# switches (wallViscousTerm, shifting boundaries, laplacianCorrection).
+# switches (wallViscousTerm, shifting boundaries, laplacianCorrection), and the writes in the
+# background (the same files as in the step; a failed background write stops the run).
 # Usage: gcsphSolveTest.sh <bin dir> <source dir>
 set -u
 bin=$1; src=$2
@@ -38,9 +39,34 @@ for f in positions U p rho mass kind n dS bodyId; do [ -f "$work/one/0.01/lagran
 dat="$work/one/postProcessing/diagnostics/0/diagnostics.dat"
 [ "$(grep -vc '^#' "$dat")" = "2" ]; check "diagnostics: one row per write" $?
 grep -q "^0.01 " "$dat"; check "diagnostics row of time 0.01" $?
-grep -q "maxDensityVariation  0.1  (default)" "$work/one/log"; check "settings logged with defaults" $?
+grep -qE "maxDensityVariation +0.1 +\(default\)" "$work/one/log"; check "settings logged with defaults" $?
 grep -q "particle-steps/s" "$work/one/log" && grep -q "ETA" "$work/one/log"; check "progress lines" $?
 grep -q "guard interventions" "$work/one/log"; check "guard count per write" $?
+
+# controlDict writeInBackground (yes in the tutorial and by default): the time folders are written on a host
+# thread while the steps go on; "no" writes them in the step. The files are the same, byte
+# for byte, and both logs report each write.
+grep -qE "writeInBackground +yes$" "$work/one/log"; check "writeInBackground yes (the tutorial's), logged" $?
+newCase "$work/fgWrite"
+setKey "$work/fgWrite/system/controlDict" writeInBackground no
+"$solve" -case "$work/fgWrite" > "$work/fgWrite/log" 2>&1; check "writeInBackground no runs" $?
+diff -r "$work/one/0.005" "$work/fgWrite/0.005" > /dev/null && diff -r "$work/one/0.01" "$work/fgWrite/0.01" > /dev/null &&
+    cmp -s "$work/one/postProcessing/diagnostics/0/diagnostics.dat" "$work/fgWrite/postProcessing/diagnostics/0/diagnostics.dat"
+check "writeInBackground no: the same time folders and diagnostics, byte for byte" $?
+for l in "$work/one/log" "$work/fgWrite/log"; do
+    grep -q "^Wrote time 0.005: " "$l" && grep -q "^Wrote time 0.01: " "$l" || false
+done; check "both logs report each write" $?
+# A write that fails on the write thread (files limited to 10 KiB: the positions field is
+# 19.8 KB) stops the run with the error naming the time and the file, exit 1; the start
+# time is untouched and no half-written folder or temporary is left.
+newCase "$work/bgFail"
+sum0=$(cd "$work/bgFail/0" && find . -type f -exec md5sum {} + | sort)
+( trap '' XFSZ; ulimit -f 10; exec "$solve" -case "$work/bgFail" ) > "$work/bgFail/log" 2>&1; rc=$?
+[ $rc -eq 1 ] && grep -q "time 0.005 was not written" "$work/bgFail/log" && grep -q "lagrangian/fluid/positions" "$work/bgFail/log"
+check "a failed background write is the run's error (exit $rc)" $?
+[ ! -e "$work/bgFail/0.005" ] && [ -z "$(cd "$work/bgFail" && ls -A | grep '^\.')" ] &&
+    [ "$(cd "$work/bgFail/0" && find . -type f -exec md5sum {} + | sort)" = "$sum0" ]
+check "after the failed write: no 0.005, no temporary, 0/ unchanged" $?
 
 # The same run split in two: to 0.005, then startFrom latestTime to 0.01.
 newCase "$work/split"

@@ -24,8 +24,11 @@
 # Then the variants, each measured twice in turn (A B A B) on the 10^6 float support 3
 # cavity: the kernels specialised on the scene against the general path on the paper's
 # cavity (symmetry planes on z, no periodic axis: sphSchemes specialisedKernels yes | no),
-# and the neighbour search's cells per support radius 2 against 1 (the table's periodic
-# cavity: neighbourCellsPerSupport); each with the ratio of the means.
+# the neighbour search's cells per support radius 2 against 1 (the table's periodic
+# cavity: neighbourCellsPerSupport), and the time folders written on a host thread against
+# in the step (controlDict writeInBackground, a write every STEPS/4 steps; the loop's wall
+# time, since the writes are host work outside the device stages); each with the ratio of
+# the means.
 # Usage: tests/benchmarks/solverBenchmark.sh BIN_DIR
 # Environment: STEPS (100), SIZES (fluid particles, "1e5 1e6 4e6"), PRECISIONS ("float
 # double"), SUPPORTS ("3 2.4"), OUT (logs; default a temporary folder), CHECK (1: run step 2),
@@ -53,7 +56,8 @@ fi
 rows=()
 work=$(mktemp -d)
 # runCavity NAME SIZE PRECISION SUPPORT [FILE:KEY=VALUE...]: fills and runs the cavity;
-# sets ms (per step over all stages), particles and bpp (device bytes per particle).
+# sets ms (per step over all stages), wallMs (per step, wall time of the loop: writes
+# included), particles and bpp (device bytes per particle).
 runCavity() {
     local name=$1 size=$2 precision=$3 support=$4 n delta0 c log kv
     shift 4
@@ -69,16 +73,17 @@ runCavity() {
     set_ system/controlDict backend "$backend"
     set_ system/controlDict writeVTK no
     [ -z "${VELOCITY_DERIVATIVES:-}" ] || set_ system/sphSchemes velocityDerivatives "$VELOCITY_DERIVATIVES"
-    for kv in "$@"; do set_ "${kv%%:*}" "$(echo "${kv#*:}" | cut -d= -f1)" "${kv#*=}"; done
     # (24) with courantFactor 0.1, cs 10, expected max speed 1: dt = 0.1 delta0 / 11.
     set_ system/controlDict endTime "$(awk -v d="$delta0" -v s="$steps" 'BEGIN { printf "%.12g", s * 0.1 * d / 11 }')"
     set_ system/controlDict writeInterval 1000
-    ms=nan particles=0 bpp=-
+    for kv in "$@"; do set_ "${kv%%:*}" "$(echo "${kv#*:}" | cut -d= -f1)" "${kv#*=}"; done
+    ms=nan wallMs=nan particles=0 bpp=-
     "$bin/gcsphFillFluid" -case "$c" -noBanner > "$out/$name-fill.log" 2>&1 || { status=1; tail -3 "$out/$name-fill.log"; return; }
     log=$out/$name-solve.log
     "$bin/gcsphSolve" -case "$c" -profile -noBanner > "$log" 2>&1 || { status=1; tail -3 "$log"; }
     particles=$(grep -oE '[0-9]+ particles \(' "$log" | head -1 | grep -oE '^[0-9]+')
     ms=$(grep -E '^ +all stages' "$log" | awk '{print $4}')
+    wallMs=$(grep -E '^ +wall time of the loop' "$log" | awk '{print $7}')
     bpp=$(grep -oE '[0-9]+ bytes per particle' "$log" | grep -oE '^[0-9]+')
     rm -rf "$c"
 }
@@ -103,27 +108,30 @@ printf '%s\n' "${rows[@]}"
 
 # The variants: A B A B, then the ratio of the means (B / A: above 1, A is faster).
 vsize=${VARIANT_SIZE:-1e6}
-variant() { # title, A label, B label, then A's settings, "--", B's settings
-    local title=$1 la=$2 lb=$3 a=() b=() k msA=() msB=()
-    shift 3
+variant() { # metric (ms | wallMs), title, A label, B label, then A's settings, "--", B's settings
+    local metric=$1 title=$2 la=$3 lb=$4 a=() b=() k msA=() msB=()
+    shift 4
     while [ $# -gt 0 ] && [ "$1" != -- ]; do a+=("$1"); shift; done
     shift
     b=("$@")
     for k in 1 2; do
-        runCavity "variant-a$k" "$vsize" float 3 "${a[@]}"; msA+=("$ms")
-        runCavity "variant-b$k" "$vsize" float 3 "${b[@]}"; msB+=("$ms")
+        runCavity "variant-a$k" "$vsize" float 3 "${a[@]}"; msA+=("${!metric}")
+        runCavity "variant-b$k" "$vsize" float 3 "${b[@]}"; msB+=("${!metric}")
     done
-    echo "| $title, $particles particles | $la ${msA[*]} ms | $lb ${msB[*]} ms | $(awk -v a1="${msA[0]}" -v a2="${msA[1]}" -v b1="${msB[0]}" -v b2="${msB[1]}" 'BEGIN { printf "%.3f", (b1 + b2) / (a1 + a2) }') |"
+    echo "| $title, $particles particles, $([ "$metric" = ms ] && echo "device time" || echo "wall time") | $la ${msA[*]} ms | $lb ${msB[*]} ms | $(awk -v a1="${msA[0]}" -v a2="${msA[1]}" -v b1="${msB[0]}" -v b2="${msB[1]}" 'BEGIN { printf "%.3f", (b1 + b2) / (a1 + a2) }') |"
 }
 if [ "$vsize" != 0 ]; then
-    echo "== variants: float, support 3, $steps steps each, A B A B (ms per step over all stages)"
+    echo "== variants: float, support 3, $steps steps each, A B A B (ms per step: device time over all stages, or the loop's wall time)"
     echo "| case | A | B | B / A |"
     echo "| --- | --- | --- | --- |"
     sym=(constant/boundaryConditions:zMin/type=symmetry constant/boundaryConditions:zMax/type=symmetry)
-    variant "paper's cavity (symmetry z)" specialised general "${sym[@]}" system/sphSchemes:specialisedKernels=yes \
+    variant ms "paper's cavity (symmetry z)" specialised general "${sym[@]}" system/sphSchemes:specialisedKernels=yes \
         -- "${sym[@]}" system/sphSchemes:specialisedKernels=no
-    variant "cavity (periodic z)" "2 cells/R" "1 cell/R" system/sphSchemes:neighbourCellsPerSupport=2 \
+    variant ms "cavity (periodic z)" "2 cells/R" "1 cell/R" system/sphSchemes:neighbourCellsPerSupport=2 \
         -- system/sphSchemes:neighbourCellsPerSupport=1
+    writes=(system/controlDict:writeControl=timeStep system/controlDict:writeInterval=$(( steps / 4 > 0 ? steps / 4 : 1 )))
+    variant wallMs "cavity (periodic z), a write every $(( steps / 4 > 0 ? steps / 4 : 1 )) steps" "in the background" "in the step" \
+        "${writes[@]}" system/controlDict:writeInBackground=yes -- "${writes[@]}" system/controlDict:writeInBackground=no
 fi
 rm -rf "$work"
 exit $status

@@ -45,7 +45,7 @@ SolveControl readSolveControl(const CaseDictionaries& d)
   SolveControl c;
   const core::Dictionary& cd = d.controlDict;
   cd.checkKeys({"startFrom", "startTime", "endTime", "deltaT", "writeControl", "writeInterval", "writeFormat",
-                "timePrecision", "precision", "backend", "writeVTK", "maxDensityVariation"});
+                "timePrecision", "writeInBackground", "precision", "backend", "writeVTK", "maxDensityVariation"});
   c.startFromLatest = cd.getEnumOrDefault("startFrom", {"startTime", "latestTime"}, "startTime") == "latestTime";
   c.startTime = cd.getOrDefault<double>("startTime", 0.0);
   c.endTime = cd.get<double>("endTime");
@@ -75,6 +75,7 @@ SolveControl readSolveControl(const CaseDictionaries& d)
   if (c.timePrecision < 1 || c.timePrecision > 17)
     throw core::FatalIOError(cd.findEntry("timePrecision")->where, "timePrecision must lie in [1, 17]",
                              "timePrecision");
+  c.writeInBackground = cd.getOrDefault<bool>("writeInBackground", true);
   c.doublePrecision = cd.getEnumOrDefault("precision", {"float", "double"}, "double") == "double";
   c.backend = cd.getEnumOrDefault("backend", {"cpu", "cuda", "auto"}, "auto");
   cd.getOrDefault<bool>("writeVTK", false);

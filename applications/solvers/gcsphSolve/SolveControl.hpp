@@ -11,6 +11,8 @@
 //   writeInterval    steps or seconds                (required)
 //   writeFormat      ascii | binary                  (default ascii)
 //   timePrecision    digits of time names            (default 6)
+//   writeInBackground yes | no: time folders written on a host thread while the run
+//                    goes on (core/BackgroundTask.hpp); no: the step waits  (default yes)
 //   precision        float | double                  (default double)
 //   backend          cpu | cuda | auto (-backend overrides)  (default auto)
 //   writeVTK         yes | no: read by the Allrun scripts (gcsphToVTK), not by the solver
@@ -47,6 +49,7 @@ struct SolveControl {
   double writeInterval = 0;
   core::WriteFormat writeFormat = core::WriteFormat::ascii;
   int timePrecision = 6;
+  bool writeInBackground = true;
   bool doublePrecision = true;
   std::string backend = "auto";
   geometry::BoxDomain domain{};

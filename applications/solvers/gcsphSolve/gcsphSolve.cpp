@@ -27,6 +27,13 @@
 //   instability (NaN, |rho/rho0 - 1| > maxDensityVariation, |u| > cs)
 //                                    -> one message naming step, time and worst particle,
 //                                       nothing written (the last good time stays), exit 1
+// Writes: by default on a host thread (controlDict writeInBackground yes,
+// core/BackgroundTask.hpp): at a write time the step copies the particles to the host and
+// takes the bodies' and the diagnostics' values, then runs on while the thread writes the
+// clouds, commits the folder and appends the series rows, one write at a time, in order;
+// "Wrote time" is logged once the folder is committed. Every stop above waits for the
+// write in progress first (its failure is the run's error, exit 1), so the last written
+// folder is whole. writeInBackground no writes in the step: the same files.
 // Restart: startFrom latestTime continues from the last time folder; on the CPU a run
 // split in two gives the same files, bit for bit, as one run (FluidSolver keeps its state
 // in the store only, in the order the clouds are written; binary output is exact, ascii
@@ -38,6 +45,7 @@
 #include "LogNumbers.hpp"
 #include "SolidsControl.hpp"
 #include "SolveControl.hpp"
+#include "core/BackgroundTask.hpp"
 #include "core/Banner.hpp"
 #include "core/CaseDirectory.hpp"
 #include "core/CommandLine.hpp"
@@ -68,6 +76,7 @@
 #include <iostream>
 #include <memory>
 #include <numeric>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -116,6 +125,7 @@ public:
     out << "# gcsphSolve diagnostics (NUMERICS.md, Diagnostics), one row per write\n"
            "# time kineticEnergy maxU minRho/rho0 maxRho/rho0 fallbacksB fallbacksBhat boundaryFallbacks "
            "guardInterventions\n";
+    out.close();
     if (!out)
       throw core::Error("cannot write " + diagnosticsFile_.string());
     if (coupled_)
@@ -145,7 +155,9 @@ public:
       const double t = start_.value + static_cast<double>(step) * dt;
       if (step == 1)  // the solver's arrays and workspaces are all sized by its first step
         memoryAfterFirstStep_ = parallel::memoryInUse(fluid().exec().backend);
+      reportFinishedWrite();
       if (const auto bad = checkStability()) {
+        finishWrites();  // the last good time folder is complete before the run stops
         std::ostringstream os;
         os << "the simulation went unstable at step " << step << ", time " << num(t, 10) << ": ";
         if (bad->kind == "body")
@@ -182,12 +194,14 @@ public:
                   num(dt) + "  ETA " + num(eta, 3) + " s  " + num(rate, 3) + " particle-steps/s");
       }
       if (stop) {
+        finishWrites();
         log_.info("Stop requested (signal): wrote time " + core::timeName(t, control_.timePrecision) +
                   "; continue with startFrom latestTime");
         reportProfile(step, std::chrono::steady_clock::now() - wallStart);
         return 0;
       }
     }
+    finishWrites();
     reportProfile(nSteps, std::chrono::steady_clock::now() - wallStart);
     return 0;
   }
@@ -297,42 +311,89 @@ private:
     log_.info(os.str());
   }
 
+  // Writes time t: the host copy of the particles, the bodies' state and loads, the
+  // contacts and the diagnostics are taken here, at the end of the step; the clouds, the
+  // commit of the time folder and the rows of the series files follow on the write thread
+  // (writeInBackground yes: the next steps run meanwhile) or here (no). Either way the
+  // files are the same; the log line "Wrote time" comes once the folder is committed.
   void writeTime(double t)
   {
     const std::string name = core::timeName(t, control_.timePrecision);
-    const Store<Real> host(fluid().store(), parallel::Backend::cpu);
+    auto host = std::make_shared<const Store<Real>>(fluid().store(), parallel::Backend::cpu);
     const Index nf = fluid().fluidCount();
-    core::TimeFolderWriter writer(caseDir_, name);
-    particles::writeCloud(writer.path(), "fluid", slice(host, 0, nf), particles::CloudLayout::fluid,
-                          control_.writeFormat, name);
-    particles::writeCloud(writer.path(), "boundary", slice(host, nf, host.size()), particles::CloudLayout::boundary,
-                          control_.writeFormat, name);
+    auto writer = std::make_shared<core::TimeFolderWriter>(caseDir_, name);
     std::vector<solids::BodyRecord> bodies;
+    std::vector<io::ContactLogRow> contacts;
     if (coupled_) {
       bodies = coupled_->records();
-      solids::writeSolidsState(solids::solidsStatePath(writer.path()), bodies, name);
-      if (coupled_->hasContact())
-        solids::writeContactState(solids::contactStatePath(writer.path()), coupled_->contactStepper().scene(),
+      solids::writeSolidsState(solids::solidsStatePath(writer->path()), bodies, name);
+      if (coupled_->hasContact()) {
+        solids::writeContactState(solids::contactStatePath(writer->path()), coupled_->contactStepper().scene(),
                                   coupled_->contactState(), name);
+        contacts = solids::contactLogRows(coupled_->contactStepper().scene(), coupled_->contactState(), t);
+      }
     }
-    writer.commit();
-    for (std::size_t b = 0; b < bodies.size(); ++b)
-      series_[b].writeRow(solids::seriesRow(t, bodies[b]));
-    if (contactLog_)
-      contactLog_->writeRows(solids::contactLogRows(coupled_->contactStepper().scene(), coupled_->contactState(), t));
+    std::vector<io::SolidsSeriesRow> rows;
+    for (const auto& b : bodies)
+      rows.push_back(solids::seriesRow(t, b));
     const sph::FluidSolverDiagnostics d = diagnostics();
-    std::ofstream out(diagnosticsFile_, std::ios::app);
-    out << name << ' ' << num(d.kineticEnergy, 10) << ' ' << num(d.maxSpeed, 10) << ' ' << num(d.minDensityRatio, 10)
-        << ' ' << num(d.maxDensityRatio, 10) << ' ' << d.fallbacksB << ' ' << d.fallbacksBhat << ' '
-        << d.boundaryFallbacks << ' ' << d.guardInterventions << '\n';
-    if (!out)
-      throw core::Error("cannot append to " + diagnosticsFile_.string());
-    log_.info("Wrote time " + name + ": kinetic energy " + num(d.kineticEnergy) + " J, max |u| " + num(d.maxSpeed) +
-              " m/s, rho/rho0 in [" + num(d.minDensityRatio, 8) + ", " + num(d.maxDensityRatio, 8) + "], fallbacks B " +
-              std::to_string(d.fallbacksB) + " Bhat " + std::to_string(d.fallbacksBhat) + " boundary " +
-              std::to_string(d.boundaryFallbacks) + ", guard interventions " + std::to_string(d.guardInterventions) +
-              (coupled_ ? " (at bodies " + std::to_string(coupled_->bodyGuardInterventions()) + ")" : std::string()) +
-              bodyLoads(bodies));
+    const std::string line =
+        "Wrote time " + name + ": kinetic energy " + num(d.kineticEnergy) + " J, max |u| " + num(d.maxSpeed) +
+        " m/s, rho/rho0 in [" + num(d.minDensityRatio, 8) + ", " + num(d.maxDensityRatio, 8) + "], fallbacks B " +
+        std::to_string(d.fallbacksB) + " Bhat " + std::to_string(d.fallbacksBhat) + " boundary " +
+        std::to_string(d.boundaryFallbacks) + ", guard interventions " + std::to_string(d.guardInterventions) +
+        (coupled_ ? " (at bodies " + std::to_string(coupled_->bodyGuardInterventions()) + ")" : std::string()) +
+        bodyLoads(bodies);
+    std::ostringstream diag;
+    diag << name << ' ' << num(d.kineticEnergy, 10) << ' ' << num(d.maxSpeed, 10) << ' ' << num(d.minDensityRatio, 10)
+         << ' ' << num(d.maxDensityRatio, 10) << ' ' << d.fallbacksB << ' ' << d.fallbacksBhat << ' '
+         << d.boundaryFallbacks << ' ' << d.guardInterventions << '\n';
+    // The rest touches only the host copies, the files and the series writers (which only
+    // jobs use after the start): safe on the write thread, one job at a time.
+    core::BackgroundTask::Job job = [this, host, nf, writer, name, rows = std::move(rows),
+                                     contacts = std::move(contacts), diagRow = diag.str(), line] {
+      try {
+        particles::writeCloud(writer->path(), "fluid", slice(*host, 0, nf), particles::CloudLayout::fluid,
+                              control_.writeFormat, name);
+        particles::writeCloud(writer->path(), "boundary", slice(*host, nf, host->size()),
+                              particles::CloudLayout::boundary, control_.writeFormat, name);
+        writer->commit();
+      } catch (const std::exception& e) {
+        throw core::Error("time " + name + " was not written (the earlier time folders are as they were): " +
+                          e.what());
+      }
+      for (std::size_t b = 0; b < rows.size(); ++b)
+        series_[b].writeRow(rows[b]);
+      if (contactLog_)
+        contactLog_->writeRows(contacts);
+      std::ofstream out(diagnosticsFile_, std::ios::app);
+      out << diagRow;
+      out.close();  // the row reaches the file (or the failure shows) before the check
+      if (!out)
+        throw core::Error("cannot append to " + diagnosticsFile_.string());
+      return line;
+    };
+    if (!control_.writeInBackground) {
+      log_.info(job());
+      return;
+    }
+    std::optional<std::string> previous;
+    writes_.start(std::move(job), &previous);
+    if (previous)
+      log_.info(*previous);
+  }
+
+  // The log line of a write that has finished (never waits).
+  void reportFinishedWrite()
+  {
+    if (const auto line = writes_.collect())
+      log_.info(*line);
+  }
+  // Waits for the write in progress: its folder is committed, its failure thrown.
+  void finishWrites()
+  {
+    if (const auto line = writes_.wait())
+      log_.info(*line);
   }
 
   // "; body 'ball' F_d (x y z) N, U (x y z) m/s" per body: the hydrodynamic force (31) of
@@ -357,6 +418,9 @@ private:
   std::filesystem::path diagnosticsFile_;
   std::size_t memoryBeforeSolver_ = 0;    // parallel::memoryInUse before the solver was built
   std::size_t memoryAfterFirstStep_ = 0;  // ... and after its first step (-profile)
+  // Last: destroyed first, so a write in progress finishes while the series writers it
+  // appends to still exist (the destructor waits; an uncollected failure goes to stderr).
+  core::BackgroundTask writes_;
 };
 
 int run(int argc, char* argv[])
