@@ -82,6 +82,25 @@ public:
     n_ = n;
   }
 
+  // For an array refilled whole after each resize, whose size drifts from call to call (a
+  // neighbour list's pairs): the old entries are not kept, and an allocation that must
+  // grow gets 1/8 headroom, so that a count creeping up (particles clustering) reallocates
+  // once per 12.5 % of growth, not at every new maximum (no allocation in the time loop,
+  // issue 7: on the GPU each one is a cudaMalloc, a cudaFree and a synchronisation).
+  void resizeForRefill(Index n)
+  {
+    if (n < 0) throw std::invalid_argument("DeviceArray::resizeForRefill: negative size " + std::to_string(n));
+    if (n > capacity_) {
+      const Index grown = n + n / 8 > n ? n + n / 8 : n;  // (no headroom past the Index range)
+      T* p = static_cast<T*>(allocateBytes(space_, static_cast<std::size_t>(grown) * sizeof(T)));
+      release();
+      ptr_ = p;
+      capacity_ = grown;
+    }
+    n_ = n;
+  }
+  Index capacity() const { return capacity_; }
+
   void release() noexcept
   {
     if (ptr_ != nullptr) freeBytes(space_, ptr_);

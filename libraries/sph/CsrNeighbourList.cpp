@@ -79,8 +79,8 @@ void CsrNeighbourList<Real>::buildWith(const parallel::Exec& exec, const Walk& w
     throw;
   }
   parallel::exclusiveScan(exec, offsets_.cview(), offsets_.view(), ws);
-  // Pass 2: fill.
-  indices_.resize(pairs_);
+  // Pass 2: fill (1/8 headroom on growth: the pair count drifts up as the flow clusters).
+  indices_.resizeForRefill(pairs_);
   parallel::parallelFor(exec, n, FillNeighbours<Walk>{walk, offsets_.cview(), indices_.view()});
 }
 

@@ -55,6 +55,30 @@ TEST_P(DeviceArrayTest, ResizeKeepsPrefixAndNeverShrinksTheAllocation)
   EXPECT_THROW(a.resize(-1), std::invalid_argument);
 }
 
+TEST_P(DeviceArrayTest, ResizeForRefillGrowsWithAnEighthOfHeadroom)
+{
+  GCSPH_SKIP_IF_UNAVAILABLE(GetParam());
+  DeviceArray<int> a(GetParam());
+  a.resizeForRefill(800);
+  EXPECT_EQ(a.size(), 800);
+  EXPECT_EQ(a.capacity(), 900);  // 800 + 800 / 8
+  const int* first = a.data();
+  for (const Index n : {850, 900, 10, 899}) {  // within the headroom: the same allocation
+    a.resizeForRefill(n);
+    EXPECT_EQ(a.size(), n);
+    EXPECT_EQ(a.data(), first) << n;
+  }
+  a.resizeForRefill(901);  // past it: a new allocation, again with headroom
+  EXPECT_EQ(a.capacity(), 901 + 901 / 8);
+  a.resizeForRefill(1000);  // the array is usable whole
+  std::vector<int> v(1000);
+  std::iota(v.begin(), v.end(), 7);
+  DeviceArray<int> src(GetParam(), v);
+  copyBytes(GetParam(), a.data(), GetParam(), src.data(), src.bytes());
+  EXPECT_EQ(a.toHost(), v);
+  EXPECT_THROW(a.resizeForRefill(-1), std::invalid_argument);
+}
+
 TEST_P(DeviceArrayTest, CopyIsDeepAndMoveEmptiesTheSource)
 {
   GCSPH_SKIP_IF_UNAVAILABLE(GetParam());

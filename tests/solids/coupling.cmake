@@ -12,3 +12,9 @@ gcsph_add_test(solidsCoupledSolverTest
 gcsph_add_test(solidsCoupledContactTest
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/CoupledContactTest.cpp
   DEPENDS gcsph::solids gcsph::sph gcsph::geometry gcsph::particles gcsph::parallel gcsph::core)
+# A warm coupled step allocates nothing (issue 7), counted by the aligned_alloc interposer
+# of tests/common (its own executable: the interposer is process-wide).
+gcsph_add_test(solidsCoupledStepAllocationTest
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/CoupledStepAllocationTest.cpp ${CMAKE_CURRENT_LIST_DIR}/../common/HostAllocationCounter.cpp
+  DEPENDS gcsph::solids gcsph::sph gcsph::geometry gcsph::particles gcsph::parallel gcsph::core)
+target_link_libraries(solidsCoupledStepAllocationTest PRIVATE ${CMAKE_DL_LIBS})

@@ -18,3 +18,9 @@ gcsph_add_test(sphSolverTest
 gcsph_add_test(sphFluidStepTest
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/FluidStepTest.cpp
   DEPENDS gcsph::sph gcsph::particles gcsph::geometry gcsph::parallel gcsph::core)
+# A warm FluidSolver step allocates nothing (issue 7), counted by the aligned_alloc
+# interposer of tests/common (its own executable: the interposer is process-wide).
+gcsph_add_test(sphFluidStepAllocationTest
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/FluidStepAllocationTest.cpp ${CMAKE_CURRENT_LIST_DIR}/../common/HostAllocationCounter.cpp
+  DEPENDS gcsph::sph gcsph::particles gcsph::geometry gcsph::parallel gcsph::core)
+target_link_libraries(sphFluidStepAllocationTest PRIVATE ${CMAKE_DL_LIBS})

@@ -1,0 +1,73 @@
+// Issue 7, "no device allocation in the time loop": after its first steps have sized every
+// array and workspace, a FluidSolver step allocates nothing in its memory space. Counted
+// on the CPU back-end, whose arrays come from the same sizing code as the CUDA ones
+// (parallel::DeviceArray, parallel::Workspace; only the allocation call differs), through
+// the aligned_alloc interposer of tests/common/HostAllocationCounter.hpp: the cavity on
+// the specialised and the general kernels, with and without shifting, and with a periodic
+// axis.
+#include "FluidStepTestSupport.hpp"
+#include "common/HostAllocationCounter.hpp"
+#include "sph/FluidSolver.hpp"
+#include "sph/TimeStepControl.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace gcsph;
+
+namespace {
+
+struct Scene {
+  const char* name;
+  bool periodicZ;
+  bool specialised;
+  double beta;
+};
+
+class FluidStepAllocation : public ::testing::TestWithParam<Scene> {};
+
+TEST_P(FluidStepAllocation, AWarmStepAllocatesNothing)
+{
+  const Scene sc = GetParam();
+  const double delta0 = 0.1;
+  geometry::BoxDomain d = test::boxDomain({0, 0, 0}, {0.6, 0.6, 0.6}, geometry::FaceCondition::noSlip);
+  d.faces[3].type = geometry::FaceCondition::movingWall;  // yMax: the lid
+  d.faces[3].wallVelocity = Vec3d{1, 0, 0};
+  d.faces[4].type = d.faces[5].type = sc.periodicZ ? geometry::FaceCondition::periodic : geometry::FaceCondition::symmetry;
+  sph::FluidSolverSettings s = test::solverSettings(d, delta0);
+  s.rho0 = 1000;
+  s.nu = 0.01;
+  s.cs = 10;
+  s.beta = sc.beta;
+  s.Gamma = 10;
+  s.specialisedKernels = sc.specialised;
+  s.dt = sph::timeStep({delta0, s.cs, s.nu, 0.1, 1.0});
+  sph::FluidSolver<double> solver(parallel::Exec::cpu(), s, test::boxStore(d, delta0, 1000));
+  ASSERT_EQ(solver.nonPeriodicPath(), sc.specialised && !sc.periodicZ);
+  for (int k = 0; k < 3; ++k)
+    solver.step();
+  // 30 steps: the noShifting scene's pair count creeps up all along (the particles
+  // cluster), which reallocated the CSR list at new maxima before it had headroom.
+  std::string allocating;
+  for (int k = 4; k <= 33; ++k) {
+    const long before = test::hostAllocations();
+    solver.step();
+    if (const long n = test::hostAllocations() - before)
+      allocating += " step " + std::to_string(k) + ": " + std::to_string(n);
+  }
+  EXPECT_EQ(allocating, "") << "warm steps that allocated";
+  ASSERT_FALSE(solver.checkStability().has_value());
+  // The counter sees the solver's arrays: building another solver allocates.
+  const long beforeBuild = test::hostAllocations();
+  sph::FluidSolver<double> other(parallel::Exec::cpu(), s, test::boxStore(d, delta0, 1000));
+  other.step();
+  EXPECT_GT(test::hostAllocations() - beforeBuild, 10);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, FluidStepAllocation,
+                         ::testing::Values(Scene{"symmetryZSpecialised", false, true, 0.01},
+                                           Scene{"symmetryZGeneral", false, false, 0.01},
+                                           Scene{"noShifting", false, true, 0.0},
+                                           Scene{"periodicZ", true, true, 0.01}),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+}  // namespace
