@@ -32,18 +32,40 @@ template <class Walk>
 struct FillNeighbours {
   Walk walk;
   parallel::Span<const Index> offsets;
+  parallel::Span<const Index> counts;  // empty for rows
   parallel::Span<Index> indices;
   GCSPH_HD void operator()(Index i) const
   {
-    Index k = offsets[i];
+    const NeighbourRow row = NeighbourRow::of(i, offsets, counts);
+    Index k = row.first;
+    const Index stride = row.stride;
     const parallel::Span<Index> out = indices;
-    walk.forEachNeighbour(i, [&k, out](Index j, const auto&, auto) { out[k++] = j; });
+    walk.forEachNeighbour(i, [&k, stride, out](Index j, const auto&, auto) {
+      out[k] = j;
+      k += stride;
+    });
+  }
+};
+
+// Slices: entries of slice s = its longest row times the slice width, into sizes[s].
+struct SliceEntries {
+  parallel::Span<const Index> counts;
+  parallel::Span<Index> sizes;
+  GCSPH_HD void operator()(Index s) const
+  {
+    const Index begin = s * NeighbourRow::sliceWidth;
+    const Index end = begin + NeighbourRow::sliceWidth < counts.size() ? begin + NeighbourRow::sliceWidth : counts.size();
+    Index longest = 0;
+    for (Index i = begin; i < end; ++i)
+      longest = counts[i] > longest ? counts[i] : longest;
+    sizes[s] = longest * NeighbourRow::sliceWidth;
   }
 };
 }  // namespace
 
 template <class Real>
-CsrNeighbourList<Real>::CsrNeighbourList(parallel::Backend space) : offsets_(space), indices_(space)
+CsrNeighbourList<Real>::CsrNeighbourList(parallel::Backend space, NeighbourListLayout layout)
+    : layout_(layout), offsets_(space), indices_(space), counts_(space)
 {
 }
 
@@ -63,25 +85,45 @@ void CsrNeighbourList<Real>::buildWith(const parallel::Exec& exec, const Walk& w
 {
   const Index n = walk.size();
   box_ = walk.grid.box;
-  offsets_.resize(n + 1);
-  // Pass 1: counts into offsets[0..n), offsets[n] = 0, so that the in-place exclusive scan
-  // leaves offsets[n] = total.
-  parallel::fill(exec, parallel::Span<Index>{offsets_.data() + n, 1}, Index(0));
-  parallel::parallelFor(exec, n, CountNeighbours<Walk>{walk, offsets_.view()});
-  const std::int64_t total =
-      parallel::reduceSum<std::int64_t>(exec, n, Widen{parallel::Span<const Index>{offsets_.data(), n}}, ws);
+  size_ = 0;
   try {
-    pairs_ = checkedPairCount(total, n);
+    if (layout_ == NeighbourListLayout::rows) {
+      offsets_.resize(n + 1);
+      counts_.resize(0);
+      // Pass 1: counts into offsets[0..n), offsets[n] = 0, so that the in-place exclusive
+      // scan leaves offsets[n] = total.
+      parallel::fill(exec, parallel::Span<Index>{offsets_.data() + n, 1}, Index(0));
+      parallel::parallelFor(exec, n, CountNeighbours<Walk>{walk, offsets_.view()});
+      pairs_ = checkedPairCount(
+          parallel::reduceSum<std::int64_t>(exec, n, Widen{parallel::Span<const Index>{offsets_.data(), n}}, ws), n);
+      parallel::exclusiveScan(exec, offsets_.cview(), offsets_.view(), ws);
+      // Pass 2: fill (1/8 headroom on growth: the pair count drifts up as the flow clusters).
+      indices_.resizeForRefill(pairs_);
+    } else {
+      const Index slices = (n + NeighbourRow::sliceWidth - 1) / NeighbourRow::sliceWidth;
+      counts_.resize(n);
+      offsets_.resize(slices + 1);
+      parallel::parallelFor(exec, n, CountNeighbours<Walk>{walk, counts_.view()});
+      pairs_ = checkedPairCount(parallel::reduceSum<std::int64_t>(exec, n, Widen{counts_.cview()}, ws), n);
+      // Each slice's entries (its longest row, padded to the width), then their starts.
+      parallel::fill(exec, parallel::Span<Index>{offsets_.data() + slices, 1}, Index(0));
+      parallel::parallelFor(exec, slices, SliceEntries{counts_.cview(), offsets_.view()});
+      // The padded total must also fit int32 (with a slice width to spare: the row ends).
+      const std::int64_t padded = parallel::reduceSum<std::int64_t>(
+          exec, slices, Widen{parallel::Span<const Index>{offsets_.data(), slices}}, ws);
+      checkedPairCount(padded + NeighbourRow::sliceWidth, n);
+      parallel::exclusiveScan(exec, offsets_.cview(), offsets_.view(), ws);
+      indices_.resizeForRefill(static_cast<Index>(padded));
+    }
   } catch (...) {
     pairs_ = 0;
     offsets_.resize(0);
     indices_.resize(0);
+    counts_.resize(0);
     throw;
   }
-  parallel::exclusiveScan(exec, offsets_.cview(), offsets_.view(), ws);
-  // Pass 2: fill (1/8 headroom on growth: the pair count drifts up as the flow clusters).
-  indices_.resizeForRefill(pairs_);
-  parallel::parallelFor(exec, n, FillNeighbours<Walk>{walk, offsets_.cview(), indices_.view()});
+  parallel::parallelFor(exec, n, FillNeighbours<Walk>{walk, offsets_.cview(), counts_.cview(), indices_.view()});
+  size_ = n;
 }
 
 template <class Real>
@@ -106,7 +148,20 @@ CsrNeighbourView<Real> CsrNeighbourList<Real>::view(parallel::Span<const Vec3<Re
   v.positions = sortedPositions;
   v.offsets = offsets_.view();
   v.indices = indices_.view();
+  v.counts = counts_.view();
   return v;
+}
+
+template <class Real>
+std::vector<Index> CsrNeighbourList<Real>::neighbourCounts() const
+{
+  if (layout_ == NeighbourListLayout::slices)
+    return counts_.toHost();
+  const std::vector<Index> offsets = offsets_.toHost();
+  std::vector<Index> counts(static_cast<std::size_t>(size_));
+  for (std::size_t i = 0; i < counts.size(); ++i)
+    counts[i] = offsets[i + 1] - offsets[i];
+  return counts;
 }
 
 template class CsrNeighbourList<float>;

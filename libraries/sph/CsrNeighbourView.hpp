@@ -14,10 +14,22 @@
 // it whenever the positions change. No r2 < R^2 test is repeated here: the build applied it
 // to these same positions with the same arithmetic.
 //
+// Two layouts of the same list (issue 7; NeighbourListLayout, chosen when the list is
+// built, read through the same view, so every pass takes either):
+//   rows:   the neighbours of i are indices[offsets[i] .. offsets[i + 1]) (CSR);
+//   slices: sliced ELL, slices of sliceWidth = 32 consecutive particles (a warp): the k-th
+//           neighbour of i is indices[offsets[i / 32] + k 32 + i % 32], for k < counts[i];
+//           each slice is padded to its longest row (padding is never read). The 32
+//           threads of a warp then read their k-th neighbours from 32 consecutive entries
+//           (one 128-byte line) instead of 32 rows, and the fill writes them so too.
+// Both give each particle the same neighbours in the same ascending order: the passes'
+// results are the same bit for bit.
+//
 // AnyPeriodic (issue 7, specialisation on the scene): true, the general view, takes the
 // minimum image of every separation; false is for a box without periodic axes, where the
 // minimum image is the identity, and leaves it out of the pair loop (the same rij, bit for
 // bit). withoutPeriodicAxes() makes one from a general view and refuses a periodic box.
+#include "parallel/Backend.hpp"
 #include "parallel/Index.hpp"
 #include "parallel/Macros.hpp"
 #include "parallel/Span.hpp"
@@ -28,23 +40,52 @@
 
 namespace gcsph::sph {
 
+enum class NeighbourListLayout { rows, slices };
+
+// The layout a solver takes unless told: slices on the GPU (a warp's 32 threads read their
+// k-th neighbours from one 128-byte line instead of 32 rows), rows on the CPU (one thread
+// walks a whole row; slices measured 5-10 % slower on the development machine's 2 cores,
+// tests/benchmarks/RESULTS.md).
+inline NeighbourListLayout defaultNeighbourListLayout(parallel::Backend backend)
+{
+  return backend == parallel::Backend::cuda ? NeighbourListLayout::slices : NeighbourListLayout::rows;
+}
+
+// Where the row of particle i lies in a list's indices: entries first, first + stride, ...,
+// up to (not including) end. counts empty: rows (CSR), else slices (see the header).
+struct NeighbourRow {
+  static constexpr Index sliceWidth = 32;
+  Index first, end, stride;
+  GCSPH_HD static NeighbourRow of(Index i, parallel::Span<const Index> offsets, parallel::Span<const Index> counts)
+  {
+    if (counts.size() == 0)
+      return {offsets[i], offsets[i + 1], 1};
+    const Index first = offsets[i / sliceWidth] + i % sliceWidth;
+    return {first, first + counts[i] * sliceWidth, sliceWidth};
+  }
+};
+
 template <class Real, bool AnyPeriodic = true>
 struct CsrNeighbourView {
   static constexpr bool anyPeriodic = AnyPeriodic;
   PeriodicBox<Real> box{};
   parallel::Span<const Vec3<Real>> positions{};  // sorted order, as at the build
-  parallel::Span<const Index> offsets{};         // size() + 1
-  parallel::Span<const Index> indices{};         // offsets[size()] entries
+  parallel::Span<const Index> offsets{};         // rows: size() + 1; slices: slices + 1
+  parallel::Span<const Index> indices{};         // offsets.back() entries
+  parallel::Span<const Index> counts{};          // slices: size(); rows: empty
 
   GCSPH_HD Index size() const { return positions.size(); }
-  GCSPH_HD Index neighbourCount(Index i) const { return offsets[i + 1] - offsets[i]; }
+  GCSPH_HD Index neighbourCount(Index i) const
+  {
+    return counts.size() == 0 ? offsets[i + 1] - offsets[i] : counts[i];
+  }
 
   template <class F>
   GCSPH_HD void forEachNeighbour(Index i, F&& f) const
   {
     const Vec3<Real> xi = positions[i];
-    const Index end = offsets[i + 1];
-    for (Index k = offsets[i]; k < end; ++k) {
+    const NeighbourRow row = NeighbourRow::of(i, offsets, counts);
+    for (Index k = row.first; k < row.end; k += row.stride) {
       const Index j = indices[k];
       Vec3<Real> rij = xi - positions[j];
       if constexpr (AnyPeriodic) rij = box.minimumImage(rij);
@@ -56,7 +97,7 @@ struct CsrNeighbourView {
   {
     if (box.anyPeriodic())
       throw std::logic_error("CsrNeighbourView::withoutPeriodicAxes: the box has a periodic axis; use the general view");
-    return CsrNeighbourView<Real, false>{box, positions, offsets, indices};
+    return CsrNeighbourView<Real, false>{box, positions, offsets, indices, counts};
   }
 };
 

@@ -161,7 +161,8 @@ FluidSolver<Real>::FluidSolver(const parallel::Exec& exec, const FluidSolverSett
                                             static_cast<Real>(settings.gamma)},
       kernel_(static_cast<Real>(settings.support * settings.delta0) / QuinticKernel<Real>::kappa),
       box_(makeBox<Real>(settings)), search_(exec, box_, static_cast<Real>(settings.support * settings.delta0), Real(0),
-              settings.neighbourCellsPerSupport),
+              settings.neighbourCellsPerSupport,
+              settings.neighbourListLayout.value_or(defaultNeighbourListLayout(exec.backend))),
       ws_(exec.backend), timer_(exec, settings.profile)
 {
   const Index n = store_.size();

@@ -120,6 +120,8 @@ public:
   // periodic axis, so the neighbour build and the step's passes go without the minimum
   // image. false: the general path.
   bool nonPeriodicPath() const { return settings_.specialisedKernels && !box_.anyPeriodic(); }
+  // The stored neighbour list's layout (the setting, or the back-end's default).
+  NeighbourListLayout neighbourListLayout() const { return search_.csrList().layout(); }
 
 private:
   void partitionFluidFirst();

@@ -4,9 +4,11 @@
 #include "parallel/Vec3.hpp"
 #include "sph/CellGrid.hpp"
 #include "sph/CorrectionSettings.hpp"
+#include "sph/CsrNeighbourView.hpp"
 #include "sph/WallViscousTerm.hpp"
 
 #include <array>
+#include <optional>
 
 namespace gcsph::sph {
 
@@ -36,6 +38,10 @@ struct FluidSolverSettings {
   // Cells of the neighbour search per support radius (CellGrid::reach: 1, 2 or 3; sphSchemes
   // neighbourCellsPerSupport): a speed choice, the neighbours found are the same.
   int neighbourCellsPerSupport = defaultCellsPerSupport;
+  // Layout of the stored neighbour list (CsrNeighbourView.hpp; sphSchemes neighbourList
+  // auto | rows | slices): a speed choice, the same neighbours in the same order (bit for
+  // bit the same run). Empty (auto): defaultNeighbourListLayout of the back-end.
+  std::optional<NeighbourListLayout> neighbourListLayout;
   // Kernels specialised on the scene (issue 7; sphSchemes specialisedKernels yes | no): a
   // box without periodic axes runs the neighbour build and every pass of the step without
   // the minimum image (CsrNeighbourView<Real, false>); bit for bit the general path's

@@ -18,11 +18,11 @@ struct Displacement2 {
 
 template <class Real>
 NeighbourSearch<Real>::NeighbourSearch(const parallel::Exec& exec, const PeriodicBox<Real>& box, Real supportRadius,
-                                       Real skinFraction, int cellsPerSupport)
+                                       Real skinFraction, int cellsPerSupport, NeighbourListLayout layout)
   : exec_(exec),
     ws_(exec.backend),
     cells_(exec.backend, CellGrid<Real>::make(box, supportRadius, skinFraction, cellsPerSupport)),
-    csr_(exec.backend),
+    csr_(exec.backend, layout),
     atSort_(exec.backend)
 {
 }

@@ -38,8 +38,10 @@ public:
   // default: half-width cells, whose culled walk reads 2.5 instead of 4.9 support volumes
   // of candidates (CellGrid.hpp). Throws core::Error for a bad box, radius or reach
   // (CellGrid::make).
+  // layout: of the stored list (CsrNeighbourView.hpp: rows or slices; the same neighbours).
   NeighbourSearch(const parallel::Exec& exec, const PeriodicBox<Real>& box, Real supportRadius,
-                  Real skinFraction = Real(0), int cellsPerSupport = defaultCellsPerSupport);
+                  Real skinFraction = Real(0), int cellsPerSupport = defaultCellsPerSupport,
+                  NeighbourListLayout layout = NeighbourListLayout::rows);
 
   // Bins and stable-sorts the particles at `positions` (current order). Returns the
   // permutation (permutation[k] = current index of the particle for sorted slot k), valid

@@ -172,6 +172,26 @@ setKey "$work/cells1/system/sphSchemes" neighbourCellsPerSupport 1
 awk -v a="$(ke "$work/one")" -v b="$(ke "$work/cells1")" 'BEGIN {d = a - b; if (d < 0) d = -d; exit !(a > 0 && d <= 1e-8 * a)}'
 rc=$?
 check "neighbourCellsPerSupport 1: kinetic energy at 0.01 as 2's to 1e-8 ($(ke "$work/one") / $(ke "$work/cells1"))" $rc
+newCase "$work/rows"
+setKey "$work/rows/system/sphSchemes" neighbourList rows
+"$solve" -case "$work/rows" > "$work/rows/log" 2>&1 &&
+    cmp -s "$work/one/postProcessing/diagnostics/0/diagnostics.dat" "$work/rows/postProcessing/diagnostics/0/diagnostics.dat" &&
+    diff -r "$work/one/0.01" "$work/rows/0.01" > /dev/null
+check "neighbourList rows runs as auto" $?
+newCase "$work/slices"
+setKey "$work/slices/system/sphSchemes" neighbourList slices
+"$solve" -case "$work/slices" > "$work/slices/log" 2>&1 &&
+    cmp -s "$work/one/postProcessing/diagnostics/0/diagnostics.dat" "$work/slices/postProcessing/diagnostics/0/diagnostics.dat" &&
+    diff -r "$work/one/0.01" "$work/slices/0.01" > /dev/null
+check "neighbourList slices: the run of rows, byte for byte" $?
+grep -q "neighbour list in rows" "$work/one/log" && grep -q "neighbour list in rows" "$work/rows/log" &&
+    grep -q "neighbour list in slices" "$work/slices/log"
+check "the list's layout logged (auto on the CPU: rows)" $?
+newCase "$work/listBad"
+setKey "$work/listBad/system/sphSchemes" neighbourList columns
+"$solve" -case "$work/listBad" > "$work/listBad/log" 2>&1; rc=$?
+[ $rc -ne 0 ] && grep -q "neighbourList" "$work/listBad/log" && grep -q "slices" "$work/listBad/log"
+check "neighbourList columns is an error naming the key and the choices" $?
 newCase "$work/cells4"
 setKey "$work/cells4/system/sphSchemes" neighbourCellsPerSupport 4
 "$solve" -case "$work/cells4" > "$work/cells4/log" 2>&1; rc=$?

@@ -2,7 +2,8 @@
 // the caller's reorder of the positions, and the CSR list (count, scan, fill), at 10^5
 // and 10^6 particles on a jittered lattice of spacing delta0, support 2.4 and 3 delta0,
 // float and double, with 1, 2 or 3 cells per support radius (CellGrid::reach: the culled
-// walk's candidates against its cell-range overhead). Counters: particles/s and pairs/s (ordered pairs, i.e. each pair twice).
+// walk's candidates against its cell-range overhead), the list in rows (CSR) or slices
+// (sliced ELL, CsrNeighbourView.hpp). Counters: particles/s and pairs/s (ordered pairs, i.e. each pair twice).
 //
 // Back-end: --backend=cpu|cuda|auto on the command line, or GCSPH_BENCH_BACKEND (default
 // cpu; BenchmarkSupport.hpp). Run by hand: build/<preset>/tests/benchmarks/gcsphNeighbourBenchmark.
@@ -25,7 +26,8 @@ namespace {
 using namespace gcsph;
 
 // state.range(0): particles; state.range(1): support radius in tenths of delta0;
-// state.range(2): 1 to also build the CSR list; state.range(3): cells per support radius.
+// state.range(2): 0 cells only, 1 also the list in rows, 2 in slices; state.range(3): cells
+// per support radius.
 template <class Real>
 void neighbourBuild(benchmark::State& state, parallel::Backend backend)
 {
@@ -35,7 +37,9 @@ void neighbourBuild(benchmark::State& state, parallel::Backend backend)
   const auto host = bench::jitteredLattice<Real>(state.range(0), delta0, box);
   const Real radius = static_cast<Real>(delta0 * static_cast<double>(state.range(1)) / 10.0);
   const bool withCsr = state.range(2) != 0;
-  sph::NeighbourSearch<Real> search(exec, box, radius, Real(0), static_cast<int>(state.range(3)));
+  const sph::NeighbourListLayout layout =
+      state.range(2) == 2 ? sph::NeighbourListLayout::slices : sph::NeighbourListLayout::rows;
+  sph::NeighbourSearch<Real> search(exec, box, radius, Real(0), static_cast<int>(state.range(3)), layout);
   parallel::DeviceArray<Vec3<Real>> x(exec.backend, host);
   parallel::DeviceArray<Vec3<Real>> sorted(exec, x.size());
   auto step = [&] {
@@ -56,7 +60,7 @@ void neighbourBuild(benchmark::State& state, parallel::Backend backend)
     state.counters["pairs/particle"] = pairs / n;
     state.counters["pairs/s"] = benchmark::Counter(pairs, benchmark::Counter::kIsIterationInvariantRate);
   }
-  state.SetLabel(std::string(parallel::backendName(exec.backend)) + (withCsr ? " cells+csr" : " cells") + ", " +
+  state.SetLabel(std::string(parallel::backendName(exec.backend)) + (!withCsr ? " cells" : layout == sph::NeighbourListLayout::slices ? " cells+csr slices" : " cells+csr rows") + ", " +
                  std::to_string(state.range(3)) + " cells/R");
 }
 
@@ -64,9 +68,9 @@ void arguments(benchmark::internal::Benchmark* b)
 {
   for (long n : {100000L, 1000000L})
     for (long support : {24L, 30L})
-      for (long csr : {0L, 1L})
+      for (long csr : {0L, 1L, 2L})
         for (long reach : {1L, 2L, 3L})
-          if (csr == 1 || reach < 3) b->Args({n, support, csr, reach});
+          if (csr >= 1 || reach < 3) b->Args({n, support, csr, reach});
   b->ArgNames({"N", "R/delta0*10", "csr", "cells/R"})->Unit(benchmark::kMillisecond)->UseRealTime();
 }
 

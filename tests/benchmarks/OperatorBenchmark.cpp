@@ -2,7 +2,8 @@
 // Bhat, 57 accumulators: Binv 6, T 18, S 18, first term of Chat 15), (iii) a corrected
 // scalar gradient pass and (iv) a corrected scalar Laplacian pass, at 10^5 and 10^6
 // particles on a jittered lattice sorted by cell, support 2.4 and 3 delta0, float and
-// double, by cell walk (27 cells per particle) against the stored CSR list.
+// double, by cell walk against the stored list in its two layouts (rows: CSR; slices:
+// sliced ELL, CsrNeighbourView.hpp).
 // Counters: pairs/s (ordered pairs visited, each pair twice) and particles/s. The list
 // build itself is gcsphNeighbourBenchmark's.
 // Back-end: --backend=cpu|cuda|auto or GCSPH_BENCH_BACKEND (BenchmarkSupport.hpp).
@@ -34,7 +35,7 @@ struct Sine {
 };
 
 // state.range(0): particles; range(1): support radius in tenths of delta0; range(2): pass;
-// range(3): 1 = CSR list, 0 = cell walk.
+// range(3): 0 = cell walk, 1 = stored list in rows (CSR), 2 = in slices (sliced ELL).
 template <class Real>
 void operatorPass(benchmark::State& state, parallel::Backend backend)
 {
@@ -45,9 +46,11 @@ void operatorPass(benchmark::State& state, parallel::Backend backend)
   const Real radius = static_cast<Real>(delta0 * static_cast<double>(state.range(1)) / 10.0);
   const Pass pass = static_cast<Pass>(state.range(2));
   const bool csr = state.range(3) != 0;
+  const sph::NeighbourListLayout layout =
+      state.range(3) == 2 ? sph::NeighbourListLayout::slices : sph::NeighbourListLayout::rows;
   const sph::QuinticKernel<Real> kernel(radius / sph::QuinticKernel<Real>::kappa);
 
-  sph::NeighbourSearch<Real> search(exec, box, radius);
+  sph::NeighbourSearch<Real> search(exec, box, radius, Real(0), sph::defaultCellsPerSupport, layout);
   parallel::DeviceArray<Vec3<Real>> x(exec.backend, host), sorted(exec, static_cast<Index>(host.size()));
   parallel::gather(exec, x.cview(), search.sort(x.cview()), sorted.view());
   x.swap(sorted);
@@ -92,7 +95,8 @@ void operatorPass(benchmark::State& state, parallel::Backend backend)
   state.counters["pairs/particle"] = pairs / n;
   state.counters["pairs/s"] = benchmark::Counter(pairs, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["particles/s"] = benchmark::Counter(n, benchmark::Counter::kIsIterationInvariantRate);
-  state.SetLabel(std::string(parallel::backendName(backend)) + " " + passName(pass) + (csr ? " csr" : " cellwalk"));
+  state.SetLabel(std::string(parallel::backendName(backend)) + " " + passName(pass) +
+                 (!csr ? " cellwalk" : layout == sph::NeighbourListLayout::slices ? " csr slices" : " csr rows"));
 }
 
 void arguments(benchmark::internal::Benchmark* b)
@@ -100,7 +104,7 @@ void arguments(benchmark::internal::Benchmark* b)
   for (long n : {100000L, 1000000L})
     for (long support : {24L, 30L})
       for (long pass : {0L, 1L, 2L})
-        for (long csr : {1L, 0L}) b->Args({n, support, pass, csr});
+        for (long csr : {1L, 2L, 0L}) b->Args({n, support, pass, csr});
   b->ArgNames({"N", "R/delta0*10", "pass", "csr"})->Unit(benchmark::kMillisecond)->UseRealTime();
 }
 

@@ -3,8 +3,8 @@
 // on the CPU back-end, whose arrays come from the same sizing code as the CUDA ones
 // (parallel::DeviceArray, parallel::Workspace; only the allocation call differs), through
 // the aligned_alloc interposer of tests/common/HostAllocationCounter.hpp: the cavity on
-// the specialised and the general kernels, with and without shifting, and with a periodic
-// axis.
+// the specialised and the general kernels, with and without shifting, with a periodic
+// axis, and with the neighbour list in rows instead of slices.
 #include "FluidStepTestSupport.hpp"
 #include "common/HostAllocationCounter.hpp"
 #include "sph/FluidSolver.hpp"
@@ -21,6 +21,7 @@ struct Scene {
   bool periodicZ;
   bool specialised;
   double beta;
+  sph::NeighbourListLayout layout = sph::NeighbourListLayout::slices;  // the GPU's default
 };
 
 class FluidStepAllocation : public ::testing::TestWithParam<Scene> {};
@@ -40,6 +41,7 @@ TEST_P(FluidStepAllocation, AWarmStepAllocatesNothing)
   s.beta = sc.beta;
   s.Gamma = 10;
   s.specialisedKernels = sc.specialised;
+  s.neighbourListLayout = sc.layout;
   s.dt = sph::timeStep({delta0, s.cs, s.nu, 0.1, 1.0});
   sph::FluidSolver<double> solver(parallel::Exec::cpu(), s, test::boxStore(d, delta0, 1000));
   ASSERT_EQ(solver.nonPeriodicPath(), sc.specialised && !sc.periodicZ);
@@ -67,7 +69,8 @@ INSTANTIATE_TEST_SUITE_P(Scenes, FluidStepAllocation,
                          ::testing::Values(Scene{"symmetryZSpecialised", false, true, 0.01},
                                            Scene{"symmetryZGeneral", false, false, 0.01},
                                            Scene{"noShifting", false, true, 0.0},
-                                           Scene{"periodicZ", true, true, 0.01}),
+                                           Scene{"periodicZ", true, true, 0.01},
+                                           Scene{"rowsLayout", false, true, 0.0, sph::NeighbourListLayout::rows}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -4,7 +4,7 @@
 // drives a flow of the right sign; a run split in two equals one run bit for bit; the
 // velocity derivatives inside the correction pass give the run of their own pass to
 // round-off; the kernels specialised on a box without periodic axes give the general
-// path's run bit for bit; a boundary pressure past the tensile limit of (4) stops the run naming that
+// path's run bit for bit, and so do the two layouts of the neighbour list; a boundary pressure past the tensile limit of (4) stops the run naming that
 // particle.
 #include "FluidStepTestSupport.hpp"
 #include "common/Backends.hpp"
@@ -243,6 +243,29 @@ TEST_P(FluidStep, SpecialisedKernelsGiveTheGeneralPathsRunBitwise)
   sph::FluidSolverSettings ps = cavitySettings(periodic, delta0);
   const test::Store pstart = test::boxStore(periodic, delta0, 1000);
   EXPECT_FALSE(sph::FluidSolver<double>(exec, ps, pstart).nonPeriodicPath()) << "a periodic axis needs the minimum image";
+}
+
+TEST_P(FluidStep, TheNeighbourListsLayoutsGiveTheSameRunBitwise)
+{
+  const parallel::Exec exec = this->exec();
+  const double delta0 = 0.1;
+  for (const bool periodicZ : {false, true}) {
+    SCOPED_TRACE(periodicZ ? "periodic z" : "symmetry z");
+    geometry::BoxDomain d = cavity({0.6, 0.6, 0.6});
+    if (periodicZ)
+      d.faces[4].type = d.faces[5].type = geometry::FaceCondition::periodic;
+    sph::FluidSolverSettings s = cavitySettings(d, delta0);
+    const test::Store start = test::boxStore(d, delta0, 1000);
+    s.neighbourListLayout = sph::NeighbourListLayout::slices;
+    sph::FluidSolver<double> slices(exec, s, start);
+    s.neighbourListLayout = sph::NeighbourListLayout::rows;
+    sph::FluidSolver<double> rows(exec, s, start);
+    for (int k = 0; k < 20; ++k) {
+      slices.step();
+      rows.step();
+    }
+    expectSameStateBitwise(slices.store(), rows.store());
+  }
 }
 
 TEST_P(FluidStep, BoundaryPastTheCavitationLimitIsNamed)

@@ -85,7 +85,7 @@ SolveControl readSolveControl(const CaseDictionaries& d)
   const core::Dictionary& s = d.sphSchemes;
   s.checkKeys({"kernel", "support", "gradientCorrection", "laplacianCorrection", "massCorrection", "shifting",
                "courantFactor", "expectedMaxSpeed", "minEigenRatioB", "minPivotRatioBhat", "wallViscousTerm",
-               "velocityDerivatives", "neighbourCellsPerSupport", "specialisedKernels"});
+               "velocityDerivatives", "neighbourCellsPerSupport", "neighbourList", "specialisedKernels"});
   s.getEnumOrDefault("kernel", {"quintic"}, "quintic");
   c.fluid.support = s.getOrDefault<double>("support", 3.0);
   positive(s, "support", c.fluid.support);
@@ -127,6 +127,11 @@ SolveControl readSolveControl(const CaseDictionaries& d)
                                  std::to_string(sph::defaultCellsPerSupport) + ")",
                              "neighbourCellsPerSupport");
   // Kernels specialised on the scene (sph/FluidSolverSettings.hpp): speed only.
+  {
+    const std::string layout = s.getEnumOrDefault("neighbourList", {"auto", "rows", "slices"}, "auto");
+    if (layout != "auto")
+      c.fluid.neighbourListLayout = layout == "rows" ? sph::NeighbourListLayout::rows : sph::NeighbourListLayout::slices;
+  }
   c.fluid.specialisedKernels = s.getOrDefault<bool>("specialisedKernels", true);
   const double courant = s.getOrDefault<double>("courantFactor", 0.1);
   c.fluid.correction.minEigenRatioB = s.getOrDefault<double>("minEigenRatioB", 1e-3);

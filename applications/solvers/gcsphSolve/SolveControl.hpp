@@ -23,6 +23,8 @@
 //   Bhat = I, sph/CorrectionSettings.hpp); massCorrection { Gamma (1) }
 //   shifting { beta (0.01) }; courantFactor (0.1); expectedMaxSpeed [m/s] (required with
 //   deltaT auto); minEigenRatioB (1e-3), minPivotRatioBhat (1e-5): correction fallbacks
+//   velocityDerivatives, neighbourCellsPerSupport, neighbourList (auto | rows | slices),
+//   specialisedKernels: speed choices, the same result (sph/FluidSolverSettings.hpp)
 // constant/transportProperties: rho0, nu, cs (required), gamma (7)
 // constant/g (optional): g (x y z) [m/s^2] (required in the file), applyToFluid (no): the
 //   body force on the fluid of (13) and (25) is g only with applyToFluid yes

@@ -143,7 +143,9 @@ public:
     log_.info("Time step " + num(dt, 8) + " s, " + std::to_string(nSteps) + " steps to endTime " +
               num(control_.endTime) + ", " + std::to_string(fluid().store().size()) + " particles (" +
               std::to_string(fluid().fluidCount()) + " fluid); kernels " +
-              (fluid().nonPeriodicPath() ? "specialised (no periodic axis: no minimum image)" : "general"));
+              (fluid().nonPeriodicPath() ? "specialised (no periodic axis: no minimum image)" : "general") +
+              ", neighbour list in " +
+              (fluid().neighbourListLayout() == sph::NeighbourListLayout::slices ? "slices" : "rows"));
     solve::WriteSchedule schedule(control_, start_.value, nSteps);
     const auto wallStart = std::chrono::steady_clock::now();
     auto lastReport = wallStart;

@@ -162,17 +162,14 @@ int check(const Options& opt, const core::Dictionary& particleDict, const core::
   const auto flagsH = flags.toHost();
   const auto gC = gradC.toHost(), gR = gradR.toHost();
   const auto lC = lapC.toHost(), lR = lapR.toHost();
-  std::vector<Index> offsets(static_cast<std::size_t>(n) + 1);
-  const auto offsetSpan = search.csrList().offsets();
-  parallel::copyBytes(parallel::Backend::cpu, offsets.data(), exec.backend, offsetSpan.data(),
-                      offsets.size() * sizeof(Index));
+  const std::vector<Index> neighbourCounts = search.csrList().neighbourCounts();
   const double gNorm = std::max(norm(g), 1e-300);
   const double lapScale = std::max(2 * normA, 1e-300);
   KindReport reports[particles::lastParticleKind + 1];
   for (Index i = 0; i < n; ++i) {
     KindReport& r = reports[static_cast<int>(kinds[i])];
     ++r.count;
-    const Index nn = offsets[i + 1] - offsets[i];
+    const Index nn = neighbourCounts[static_cast<std::size_t>(i)];
     r.minNeighbours = std::min(r.minNeighbours, nn);
     r.maxNeighbours = std::max(r.maxNeighbours, nn);
     r.sumNeighbours += nn;
