@@ -25,7 +25,8 @@
 # cavity: the kernels specialised on the scene against the general path on the paper's
 # cavity (symmetry planes on z, no periodic axis: sphSchemes specialisedKernels yes | no),
 # the neighbour search's cells per support radius 2 against 1 (the table's periodic
-# cavity: neighbourCellsPerSupport), and the time folders written on a host thread against
+# cavity: neighbourCellsPerSupport), the stored list in slices against rows (sphSchemes
+# neighbourList), and the time folders written on a host thread against
 # in the step (controlDict writeInBackground, a write every STEPS/4 steps; the loop's wall
 # time, since the writes are host work outside the device stages); each with the ratio of
 # the means.
@@ -34,9 +35,10 @@
 # double"), SUPPORTS ("3 2.4"), OUT (logs; default a temporary folder), CHECK (1: run step 2),
 # BACKEND (cuda; cpu runs the same table on the host, e.g. to try the script out),
 # VELOCITY_DERIVATIVES (sphSchemes velocityDerivatives: ownPass | correctionPass; default
-# the tutorial's), VARIANT_SIZE (fluid particles of the variants, 1e6; 0 skips them).
+# the tutorial's), VARIANT_SIZE (fluid particles of the variants, 1e6; 0 skips them),
+# VARIANTS (which: "specialised cells layout writes", the default, or a subset).
 set -uo pipefail
-[ $# -ge 1 ] || { sed -n 2,28p "$0"; exit 2; }
+[ $# -ge 1 ] || { sed -n 2,39p "$0"; exit 2; }
 bin=$(cd "$1" && pwd)
 root=$(cd "$(dirname "$0")/../.." && pwd)
 out=${OUT:-$(mktemp -d)}
@@ -108,6 +110,7 @@ printf '%s\n' "${rows[@]}"
 
 # The variants: A B A B, then the ratio of the means (B / A: above 1, A is faster).
 vsize=${VARIANT_SIZE:-1e6}
+want() { case " ${VARIANTS:-specialised cells layout writes} " in *" $1 "*) return 0 ;; esac; return 1; }
 variant() { # metric (ms | wallMs), title, A label, B label, then A's settings, "--", B's settings
     local metric=$1 title=$2 la=$3 lb=$4 a=() b=() k msA=() msB=()
     shift 4
@@ -125,12 +128,14 @@ if [ "$vsize" != 0 ]; then
     echo "| case | A | B | B / A |"
     echo "| --- | --- | --- | --- |"
     sym=(constant/boundaryConditions:zMin/type=symmetry constant/boundaryConditions:zMax/type=symmetry)
-    variant ms "paper's cavity (symmetry z)" specialised general "${sym[@]}" system/sphSchemes:specialisedKernels=yes \
+    want specialised && variant ms "paper's cavity (symmetry z)" specialised general "${sym[@]}" system/sphSchemes:specialisedKernels=yes \
         -- "${sym[@]}" system/sphSchemes:specialisedKernels=no
-    variant ms "cavity (periodic z)" "2 cells/R" "1 cell/R" system/sphSchemes:neighbourCellsPerSupport=2 \
+    want cells && variant ms "cavity (periodic z)" "2 cells/R" "1 cell/R" system/sphSchemes:neighbourCellsPerSupport=2 \
         -- system/sphSchemes:neighbourCellsPerSupport=1
+    want layout && variant ms "cavity (periodic z)" "list in slices" "list in rows" system/sphSchemes:neighbourList=slices \
+        -- system/sphSchemes:neighbourList=rows
     writes=(system/controlDict:writeControl=timeStep system/controlDict:writeInterval=$(( steps / 4 > 0 ? steps / 4 : 1 )))
-    variant wallMs "cavity (periodic z), a write every $(( steps / 4 > 0 ? steps / 4 : 1 )) steps" "in the background" "in the step" \
+    want writes && variant wallMs "cavity (periodic z), a write every $(( steps / 4 > 0 ? steps / 4 : 1 )) steps" "in the background" "in the step" \
         "${writes[@]}" system/controlDict:writeInBackground=yes -- "${writes[@]}" system/controlDict:writeInBackground=no
 fi
 rm -rf "$work"
