@@ -4,10 +4,17 @@
 // with events; on the CPU an OpenMP-parallel memcpy (one chunk per thread, so the pages of
 // each chunk are first touched by the thread that copies them). Reports the median of the
 // repetitions; a copy of B bytes moves 2 B (read and write), and that is what is counted.
+// Then the fp32 rate, for the arithmetic floor (issue 7: the floor from the measured
+// bandwidth and fp32 rate, measured in the same run): a kernel of parallelFor (one source,
+// both back-ends) whose every thread runs 8 independent chains of fused multiply-adds
+// (2 flops each), median of the repetitions.
 //
 //   deviceBandwidth [-backend cpu|cuda|auto] [-mib N] [-repeat N]
 #include "parallel/Backend.hpp"
+#include "parallel/DeviceArray.hpp"
 #include "parallel/DeviceMemory.hpp"
+#include "parallel/Exec.hpp"
+#include "parallel/ParallelFor.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -106,6 +113,54 @@ std::vector<double> timeCopies(Backend b, void* dst, const void* src, std::size_
   return seconds;
 }
 
+// 8 independent multiply-add chains per thread: enough independent work to fill the
+// pipelines (a GPU multiprocessor's 4 schedulers, a CPU core's two FMA ports), nothing
+// the compiler may fold (float arithmetic, no fast-math).
+struct FmaChains {
+  gcsph::parallel::Span<float> out;
+  int iterations;
+  GCSPH_HD void operator()(gcsph::Index i) const
+  {
+    const float m = 0.9999999f, c = 1e-7f;
+    float a[8];
+    for (int q = 0; q < 8; ++q)
+      a[q] = 1e-6f * static_cast<float>(i + q);
+    for (int k = 0; k < iterations; ++k) {
+#pragma unroll
+      for (int q = 0; q < 8; ++q)
+        a[q] = a[q] * m + c;
+    }
+    out[i] = ((a[0] + a[1]) + (a[2] + a[3])) + ((a[4] + a[5]) + (a[6] + a[7]));
+  }
+};
+
+// Seconds of each FmaChains launch over n threads.
+std::vector<double> timeFma(Backend b, gcsph::Index n, int iterations, int repeat)
+{
+  const gcsph::parallel::Exec exec{b};
+  gcsph::parallel::DeviceArray<float> out(b, n);
+  const FmaChains f{out.view(), iterations};
+  gcsph::parallel::parallelFor(exec, n, f);  // warm-up
+  gcsph::parallel::synchronize(exec);
+  std::vector<double> seconds;
+  for (int r = 0; r < repeat; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    gcsph::parallel::parallelFor(exec, n, f);
+    gcsph::parallel::synchronize(exec);
+    seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  const std::vector<float> h = out.toHost();
+  if (!(h[0] == h[0]))  // keeps the results alive; a NaN would mean a broken kernel
+    throw std::runtime_error("the FMA kernel produced NaN");
+  return seconds;
+}
+
+double medianOf(std::vector<double> s)
+{
+  std::sort(s.begin(), s.end());
+  return s.size() % 2 ? s[s.size() / 2] : 0.5 * (s[s.size() / 2 - 1] + s[s.size() / 2]);
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -121,12 +176,19 @@ int main(int argc, char** argv)
     gcsph::parallel::freeBytes(b, src);
     gcsph::parallel::freeBytes(b, dst);
     std::sort(s.begin(), s.end());
-    const double median = s.size() % 2 ? s[s.size() / 2] : 0.5 * (s[s.size() / 2 - 1] + s[s.size() / 2]);
+    const double median = medianOf(s);
     const double gbs = 2.0 * static_cast<double>(bytes) / median * 1e-9;
     std::printf("device %s\n", gcsph::parallel::describeDevice(b).c_str());
     std::printf("copy of %zu MiB, %d repetitions: min %.3f ms, median %.3f ms, max %.3f ms\n", o.mib, o.repeat,
                 1e3 * s.front(), 1e3 * median, 1e3 * s.back());
     std::printf("copy bandwidth %.1f GB/s (read + write, median)\n", gbs);
+    // ~10^6 threads on a GPU (132 multiprocessors x 2048 resident, 4 waves), 16 per CPU thread.
+    const gcsph::Index n = b == Backend::cuda ? gcsph::Index(1) << 20 : gcsph::Index(16 * omp_get_max_threads());
+    const int iterations = b == Backend::cuda ? 8192 : 1 << 20;
+    const double fma = medianOf(timeFma(b, n, iterations, o.repeat));
+    const double flops = 16.0 * static_cast<double>(n) * static_cast<double>(iterations);
+    std::printf("fp32 rate %.1f GFLOP/s (fused multiply-add chains, %lld threads x %d x 16 flops, median %.3f ms)\n",
+                flops / fma * 1e-9, static_cast<long long>(n), iterations, 1e3 * fma);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "deviceBandwidth: %s\n", e.what());

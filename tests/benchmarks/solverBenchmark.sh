@@ -2,7 +2,7 @@
 # Issue 7's solver benchmark, one run on the GPU machine (the device tool, .device-carry
 # carried; the binaries are built here by tests/gpu/prepareDeviceCarry.sh, since that
 # machine has no VTK, assimp or Boost libraries to build with):
-#   1. the copy bandwidth of the card (deviceBandwidth), for the floor;
+#   1. the copy bandwidth and the fp32 rate of the card (deviceBandwidth), for the floor;
 #   2. CPU against CUDA on the same short run (tests/gpu/compareBackends.sh, float);
 #   3. the lid-driven cavity (periodic z, B = 0.1, the full scheme of the tutorial) at
 #      about 10^5, 10^6 and 4 x 10^6 fluid particles, each precision and support given,
@@ -21,6 +21,13 @@
 # build (positions twice, the list written) and the sort (every field gathered, ~250 B).
 # Neighbours per particle: 4/3 pi s^3 - 1 for support s delta0. Neighbour data is assumed
 # to come from cache (particles sorted by cell), so this is a floor, not a model.
+# The arithmetic floor (flops per particle-step over the measured fp32 rate), counted per
+# neighbour pair from the pair loops (an FMA is 2 flops; rij, r^2, sqrt and the kernel's
+# dW/dr, ~25, in each): correction (10)-(11) 185 (e = rij/r, the 6 + 10 + 10 + 15 moment
+# sums of CorrectionSums::addPair), grad u + lap u 65, grad p + L1 35, continuity L2 35,
+# the boundary pass 60 over ~10 % of the particles; twice (two stages); shifting 30; the
+# list build 45 (rij, r^2 and the test, ~9, for each of ~2.5 candidates per neighbour,
+# counted and filled): 727 flops per neighbour per particle-step. The floor is the larger.
 # Then the variants, each measured twice in turn (A B A B) on the 10^6 float support 3
 # cavity: the kernels specialised on the scene against the general path on the paper's
 # cavity (symmetry planes on z, no periodic axis: sphSchemes specialisedKernels yes | no),
@@ -38,7 +45,7 @@
 # the tutorial's), VARIANT_SIZE (fluid particles of the variants, 1e6; 0 skips them),
 # VARIANTS (which: "specialised cells layout writes", the default, or a subset).
 set -uo pipefail
-[ $# -ge 1 ] || { sed -n 2,39p "$0"; exit 2; }
+[ $# -ge 1 ] || { sed -n 2,46p "$0"; exit 2; }
 bin=$(cd "$1" && pwd)
 root=$(cd "$(dirname "$0")/../.." && pwd)
 out=${OUT:-$(mktemp -d)}
@@ -50,7 +57,8 @@ status=0
 backend=${BACKEND:-cuda}
 "$bin/deviceBandwidth" -backend "$backend" > "$out/bandwidth.txt" 2>&1 || { cat "$out/bandwidth.txt"; exit 1; }
 gbs=$(grep -oE 'copy bandwidth [0-9.]+' "$out/bandwidth.txt" | grep -oE '[0-9.]+$')
-echo "== $(grep '^device' "$out/bandwidth.txt"); copy bandwidth $gbs GB/s"
+gflops=$(grep -oE 'fp32 rate [0-9.]+' "$out/bandwidth.txt" | grep -oE '[0-9.]+$')
+echo "== $(grep '^device' "$out/bandwidth.txt"); copy bandwidth $gbs GB/s, fp32 rate $gflops GFLOP/s"
 if [ "${CHECK:-1}" = 1 ] && [ "$backend" = cuda ]; then
     "$root/tests/gpu/compareBackends.sh" "$bin" "$out/compare" float || status=1
 fi
@@ -93,19 +101,21 @@ for size in ${SIZES:-1e5 1e6 4e6}; do
     for precision in ${PRECISIONS:-float double}; do
         for support in ${SUPPORTS:-3 2.4}; do
             runCavity "cavity-$size-$precision-$support" "$size" "$precision" "$support"
-            rows+=("$(awk -v N="${particles:-0}" -v p="$precision" -v s="$support" -v ms="${ms:-nan}" -v b="${bpp:--}" -v g="$gbs" 'BEGIN {
+            rows+=("$(awk -v N="${particles:-0}" -v p="$precision" -v s="$support" -v ms="${ms:-nan}" -v b="${bpp:--}" -v g="$gbs" -v gf="${gflops:-0}" 'BEGIN {
                 nb = 4 / 3 * 3.14159265 * s * s * s - 1; list = 4 + 4 * nb
                 stage = list + 124 + list + 88 + list + 56 + 0.1 * list + 60
                 bytes = 2 * stage + (list + 92) + (24 + list) + 250
-                floorMs = N * bytes / (g * 1e9) * 1e3
-                printf "| %d | %s | %s | %.4g | %.3g | %s | %.0f | %.3f | %.1f %% |", N, p, s, ms, N / (ms * 1e-3), b, bytes, floorMs, 100 * floorMs / ms }')")
+                byteMs = N * bytes / (g * 1e9) * 1e3
+                flops = 727 * nb; flopMs = gf > 0 ? N * flops / (gf * 1e9) * 1e3 : 0  # (no rate measured: bytes only)
+                floorMs = byteMs > flopMs ? byteMs : flopMs
+                printf "| %d | %s | %s | %.4g | %.3g | %s | %.0f | %.3f | %.0f | %.3f | %.1f %% |", N, p, s, ms, N / (ms * 1e-3), b, bytes, byteMs, flops, flopMs, 100 * floorMs / ms }')")
             echo "${rows[-1]}"  # as it comes, in case the run is cut short
         done
     done
 done
 echo "== cavity, full scheme, $steps steps (device time over all stages of gcsphSolve -profile), velocityDerivatives ${VELOCITY_DERIVATIVES:-as the tutorial}"
-echo "| particles (fluid + boundary) | precision | support [delta0] | ms per step | particle-steps/s | device bytes per particle | floor bytes per particle-step | floor ms per step | fraction of the floor |"
-echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+echo "| particles (fluid + boundary) | precision | support [delta0] | ms per step | particle-steps/s | device bytes per particle | floor bytes per particle-step | byte floor ms per step | floor flops per particle-step | flop floor ms per step (fp32 rate) | fraction of the floor (the larger) |"
+echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
 printf '%s\n' "${rows[@]}"
 
 # The variants: A B A B, then the ratio of the means (B / A: above 1, A is faster).
