@@ -27,6 +27,18 @@ newCase() { # dir
     "$fill" -case "$1" > "$1/log.fill" 2>&1 || { echo "gcsphFillFluid failed"; cat "$1/log.fill"; exit 1; }
 }
 
+# runWith NAME FILE KEY VALUE: a new case with one setting changed, run; its status.
+runWith() {
+    newCase "$work/$1"
+    setKey "$work/$1/$2" "$3" "$4"
+    "$solve" -case "$work/$1" > "$work/$1/log" 2>&1
+}
+# sameAsOne NAME: the case wrote the run "one"'s diagnostics and time folders, byte for byte.
+sameAsOne() {
+    cmp -s "$work/one/postProcessing/diagnostics/0/diagnostics.dat" "$work/$1/postProcessing/diagnostics/0/diagnostics.dat" &&
+        diff -r "$work/one/0.005" "$work/$1/0.005" > /dev/null && diff -r "$work/one/0.01" "$work/$1/0.01" > /dev/null
+}
+
 "$solve" -help > "$work/help" 2>&1; check "-help exits 0" $?
 grep -q -- "-backend" "$work/help"; check "-help lists -backend" $?
 
@@ -47,12 +59,8 @@ grep -q "guard interventions" "$work/one/log"; check "guard count per write" $?
 # thread while the steps go on; "no" writes them in the step. The files are the same, byte
 # for byte, and both logs report each write.
 grep -qE "writeInBackground +yes$" "$work/one/log"; check "writeInBackground yes (the tutorial's), logged" $?
-newCase "$work/fgWrite"
-setKey "$work/fgWrite/system/controlDict" writeInBackground no
-"$solve" -case "$work/fgWrite" > "$work/fgWrite/log" 2>&1; check "writeInBackground no runs" $?
-diff -r "$work/one/0.005" "$work/fgWrite/0.005" > /dev/null && diff -r "$work/one/0.01" "$work/fgWrite/0.01" > /dev/null &&
-    cmp -s "$work/one/postProcessing/diagnostics/0/diagnostics.dat" "$work/fgWrite/postProcessing/diagnostics/0/diagnostics.dat"
-check "writeInBackground no: the same time folders and diagnostics, byte for byte" $?
+runWith fgWrite system/controlDict writeInBackground no; check "writeInBackground no runs" $?
+sameAsOne fgWrite; check "writeInBackground no: the same time folders and diagnostics, byte for byte" $?
 for l in "$work/one/log" "$work/fgWrite/log"; do
     grep -q "^Wrote time 0.005: " "$l" && grep -q "^Wrote time 0.01: " "$l" || false
 done; check "both logs report each write" $?
@@ -160,36 +168,22 @@ check "velocityDerivatives correctionPass: kinetic energy at 0.01 as ownPass's t
 # write the same diagnostics. neighbourCellsPerSupport 1 gives the run of the default 2 to
 # round-off (the same pairs, another order), and 4 is an error naming the key.
 grep -q "kernels specialised" "$work/one/log"; check "a case without periodic axes takes the specialised kernels" $?
-newCase "$work/general"
-setKey "$work/general/system/sphSchemes" specialisedKernels no
-"$solve" -case "$work/general" > "$work/general/log" 2>&1; check "specialisedKernels no runs" $?
-grep -q "kernels general" "$work/general/log" && cmp -s "$work/one/postProcessing/diagnostics/0/diagnostics.dat" \
-    "$work/general/postProcessing/diagnostics/0/diagnostics.dat"
-check "specialisedKernels no: the general kernels, the same diagnostics" $?
+runWith general system/sphSchemes specialisedKernels no; check "specialisedKernels no runs" $?
+grep -q "kernels general" "$work/general/log" && sameAsOne general
+check "specialisedKernels no: the general kernels, the same diagnostics and time folders" $?
 newCase "$work/cells1"
 setKey "$work/cells1/system/sphSchemes" neighbourCellsPerSupport 1
 "$solve" -case "$work/cells1" > "$work/cells1/log" 2>&1; check "neighbourCellsPerSupport 1 runs" $?
 awk -v a="$(ke "$work/one")" -v b="$(ke "$work/cells1")" 'BEGIN {d = a - b; if (d < 0) d = -d; exit !(a > 0 && d <= 1e-8 * a)}'
 rc=$?
 check "neighbourCellsPerSupport 1: kinetic energy at 0.01 as 2's to 1e-8 ($(ke "$work/one") / $(ke "$work/cells1"))" $rc
-newCase "$work/rows"
-setKey "$work/rows/system/sphSchemes" neighbourList rows
-"$solve" -case "$work/rows" > "$work/rows/log" 2>&1 &&
-    cmp -s "$work/one/postProcessing/diagnostics/0/diagnostics.dat" "$work/rows/postProcessing/diagnostics/0/diagnostics.dat" &&
-    diff -r "$work/one/0.01" "$work/rows/0.01" > /dev/null
-check "neighbourList rows runs as auto" $?
-newCase "$work/slices"
-setKey "$work/slices/system/sphSchemes" neighbourList slices
-"$solve" -case "$work/slices" > "$work/slices/log" 2>&1 &&
-    cmp -s "$work/one/postProcessing/diagnostics/0/diagnostics.dat" "$work/slices/postProcessing/diagnostics/0/diagnostics.dat" &&
-    diff -r "$work/one/0.01" "$work/slices/0.01" > /dev/null
+runWith rows system/sphSchemes neighbourList rows && sameAsOne rows; check "neighbourList rows runs as auto" $?
+runWith slices system/sphSchemes neighbourList slices && sameAsOne slices
 check "neighbourList slices: the run of rows, byte for byte" $?
 grep -q "neighbour list in rows" "$work/one/log" && grep -q "neighbour list in rows" "$work/rows/log" &&
     grep -q "neighbour list in slices" "$work/slices/log"
 check "the list's layout logged (auto on the CPU: rows)" $?
-newCase "$work/listBad"
-setKey "$work/listBad/system/sphSchemes" neighbourList columns
-"$solve" -case "$work/listBad" > "$work/listBad/log" 2>&1; rc=$?
+runWith listBad system/sphSchemes neighbourList columns; rc=$?
 [ $rc -ne 0 ] && grep -q "neighbourList" "$work/listBad/log" && grep -q "slices" "$work/listBad/log"
 check "neighbourList columns is an error naming the key and the choices" $?
 newCase "$work/cells4"
