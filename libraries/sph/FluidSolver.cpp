@@ -235,7 +235,7 @@ template <class Real> template <class NV> void FluidSolver<Real>::evaluateRatesO
   boundaryValues<Real>(exec_, kernel_, nv, volume_.cview(),
                        WallPressureInputs<Real>{c.kind, c.normal, c.rho, c.p, lapU_.cview(), wallAccel_.cview(), nu, g,
                                                 minEigenRatioB, settings_.wallViscousTerm},
-                       SymmetryBoundaryInputs<Real>{c.kind, c.normal, c.p, c.velocity, minEigenRatioB}, all,
+                       SymmetryBoundaryInputs<Real>{c.kind, c.normal, c.p, c.velocity, minEigenRatioB, c.rho, g}, all,
                        WallPressureOutput<Real>{pNew_.view(), boundaryFellBack_.view()},
                        SymmetryBoundaryOutput<Real>{pNew_.view(), uNew_.view(), boundaryFellBack_.view()});
   timer_.mark("boundary apply, count");

@@ -19,7 +19,10 @@
 // above the degenerate limit, and p = -388 Pa, and the run stopped at step 19 (the
 // tensile limit). Such particles, with den below symmetryMinDenominatorRatio of its scale
 // or the fluid's share of the support below symmetryMinFluidFill, take the Shepard means
-// p_i = sum_j V_j W_ij p_j / sum_j V_j W_ij and u_i likewise with its normal component
+// p_i = ( sum_j V_j W_ij p_j + g_t . sum_j V_j W_ij rho_j (x_i - x_j) ) / sum_j V_j W_ij
+// (g_t = g_fluid - (g_fluid . n) n: the hydrostatic rise along the plane over the offset,
+// as in the Shepard form of WallPressure.hpp; the normal part is left out, dp/dn = 0 being
+// (27)'s condition), and u_i = sum_j V_j W_ij u_j / sum_j V_j W_ij with its normal component
 // removed (their current values where no fluid is in reach), and are flagged. The pair then
 // ran its 200 steps (tests/applications/gcsphSolveContactTest.sh, symmetry case). Effect on
 // tutorials/settlingCylinder -quick (16 more particles take the means: its boundary fallback
@@ -45,6 +48,8 @@ template <class Real> struct SymmetryBoundaryInputs {
   parallel::Span<const Real> p{};
   parallel::Span<const Vec3<Real>> u{};
   Real minEigenRatioB = Real(1e-3); // fallback of the fluid-side B (CorrectionSettings)
+  parallel::Span<const Real> rho{};  // of every particle, for the Shepard form's g_t term; empty: no term
+  Vec3<Real> gFluid{};               // the body force on the fluid (constant/g applyToFluid)
 };
 
 template <class Real> struct SymmetryBoundaryOutput {
@@ -71,6 +76,7 @@ template <class Real, SphKernel K> struct SymmetryBoundaryEvaluator {
     Real w;        // sum_j V_j W_ij: the Shepard fallback (see the header)
     Real pw;       // sum_j V_j W_ij p_j
     Vec3<Real> uw; // sum_j V_j W_ij u_j
+    Vec3<Real> rw; // sum_j V_j W_ij rho_j (x_i - x_j) (with rho given)
   };
 
   K kernel;
@@ -92,6 +98,8 @@ template <class Real, SphKernel K> struct SymmetryBoundaryEvaluator {
     s.w += vw;
     s.pw += vw * in.p[j];
     s.uw += vw * in.u[j];
+    if (in.rho.size() > 0)
+      s.rw += (vw * in.rho[j]) * rij;
   }
   // p_i and u_i by (27) from the sums and the fluid-side moments (or the fallback).
   GCSPH_HD void finishSums(Index i, const Sums& s, const FluidSideMoments<Real>& side) const
@@ -102,7 +110,8 @@ template <class Real, SphKernel K> struct SymmetryBoundaryEvaluator {
     const Real den = dot(bn, s.sV);
     if (!(den > symmetryMinDenominatorRatio<Real> * s.scale) || s.w < symmetryMinFluidFill<Real>) {
       if (s.w > Real(0)) { // the Shepard means (see the header)
-        out.p[i] = s.pw / s.w;
+        const Vec3<Real> gt = in.gFluid - dot(in.gFluid, n) * n;
+        out.p[i] = (s.pw + dot(gt, s.rw)) / s.w;
         const Vec3<Real> u = (Real(1) / s.w) * s.uw;
         out.u[i] = u - dot(u, n) * n;
       } else {

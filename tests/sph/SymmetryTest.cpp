@@ -98,3 +98,41 @@ TEST_F(Symmetry, RemovesTheNormalVelocity)
     }
   }
 }
+
+// A body covering the plane (its particles are not fluid: the pass reads fluid only) leaves
+// the layer particles under it with fluid at the edge of their support: they take the
+// Shepard form, which must carry the hydrostatic rise along the plane, rho0 g_t . (x_i -
+// x_j), exactly for the hydrostatic field of a body force along the plane, and ignore the
+// normal part of g (dp/dn = 0 is (27)'s condition).
+TEST_F(Symmetry, ShepardFallbackCarriesTheHydrostaticRiseAlongThePlane)
+{
+  const double rho0 = 1000;
+  const Vec3d gTangential{3.0, -9.81, 0};
+  const Vec3d g = gTangential + Vec3d{0, 0, 4.0};  // n = +-z on the two planes
+  auto v = pp.store.view();
+  for (Index i = 0; i < n; ++i) {
+    const Vec3d x = v.position[i];
+    if (v.kind[i] == particles::ParticleKind::fluid && x.x < 0.6 && x.z < 0.25)
+      v.kind[i] = particles::ParticleKind::solidSurface;  // the covering body
+    v.rho[i] = rho0;
+    v.p[i] = v.kind[i] == particles::ParticleKind::symmetry ? 0.0 : 100 + rho0 * dot(gTangential, x);
+    v.velocity[i] = Vec3d{0.1, 0.2, 0};
+  }
+  const auto c = pp.store.cview();
+  sph::SymmetryBoundaryInputs<double> in{c.kind, c.normal, c.p, c.velocity, 1e-3, c.rho, g};
+  sph::symmetryBoundary<double>(parallel::Exec::cpu(), pp.kernel, pp.nv, pp.volume.cview(), in,
+                                sph::ParticleRange::all(n), {pOut.view(), uOut.view(), fell.view()});
+  Index shepard = 0;
+  double worst = 0;
+  for (Index i = 0; i < n; ++i) {
+    if (c.kind[i] != particles::ParticleKind::symmetry || fell.view()[i] == 0 || c.position[i].z > 0.25)
+      continue;
+    ++shepard;
+    worst = std::max(worst, std::abs(pOut.view()[i] - (100 + rho0 * dot(gTangential, c.position[i]))));
+    EXPECT_NEAR(dot(uOut.view()[i], c.normal[i]), 0.0, 1e-12);
+  }
+  std::printf("symmetry Shepard fallback under a covering body: %lld particles, worst |p - p_exact| = %.3g Pa\n",
+              static_cast<long long>(shepard), worst);
+  EXPECT_GE(shepard, 5) << "the covered layer particles must take the Shepard form";
+  EXPECT_LT(worst, 1e-9 * 1e4) << "p ~ 1e4 Pa";
+}
