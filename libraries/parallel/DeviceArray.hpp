@@ -6,6 +6,9 @@
 #include "parallel/Exec.hpp"
 #include "parallel/Span.hpp"
 
+#include <algorithm>
+#include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -91,7 +94,9 @@ public:
   {
     if (n < 0) throw std::invalid_argument("DeviceArray::resizeForRefill: negative size " + std::to_string(n));
     if (n > capacity_) {
-      const Index grown = n + n / 8 > n ? n + n / 8 : n;  // (no headroom past the Index range)
+      // 1/8 more, but no headroom past the Index range (computed wide: no signed overflow).
+      const Index grown = static_cast<Index>(
+          std::min<std::int64_t>(std::int64_t(n) + n / 8, std::numeric_limits<Index>::max()));
       T* p = static_cast<T*>(allocateBytes(space_, static_cast<std::size_t>(grown) * sizeof(T)));
       release();
       ptr_ = p;

@@ -47,7 +47,8 @@ struct FillNeighbours {
   }
 };
 
-// Slices: entries of slice s = its longest row times the slice width, into sizes[s].
+// Slices: entries of slice s = its longest row times the slice width, into sizes[s]
+// (saturated at the Index range, so that the padded total's check refuses it).
 struct SliceEntries {
   parallel::Span<const Index> counts;
   parallel::Span<Index> sizes;
@@ -58,7 +59,8 @@ struct SliceEntries {
     Index longest = 0;
     for (Index i = begin; i < end; ++i)
       longest = counts[i] > longest ? counts[i] : longest;
-    sizes[s] = longest * NeighbourRow::sliceWidth;
+    constexpr Index most = std::numeric_limits<Index>::max() / NeighbourRow::sliceWidth;
+    sizes[s] = longest > most ? std::numeric_limits<Index>::max() : longest * NeighbourRow::sliceWidth;
   }
 };
 }  // namespace

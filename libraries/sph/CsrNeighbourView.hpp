@@ -29,27 +29,16 @@
 // minimum image of every separation; false is for a box without periodic axes, where the
 // minimum image is the identity, and leaves it out of the pair loop (the same rij, bit for
 // bit). withoutPeriodicAxes() makes one from a general view and refuses a periodic box.
-#include "parallel/Backend.hpp"
 #include "parallel/Index.hpp"
 #include "parallel/Macros.hpp"
 #include "parallel/Span.hpp"
 #include "parallel/Vec3.hpp"
+#include "sph/NeighbourListLayout.hpp"
 #include "sph/PeriodicBox.hpp"
 
 #include <stdexcept>
 
 namespace gcsph::sph {
-
-enum class NeighbourListLayout { rows, slices };
-
-// The layout a solver takes unless told: slices on the GPU (a warp's 32 threads read their
-// k-th neighbours from one 128-byte line instead of 32 rows), rows on the CPU (one thread
-// walks a whole row; slices measured 5-10 % slower on the development machine's 2 cores,
-// tests/benchmarks/RESULTS.md).
-inline NeighbourListLayout defaultNeighbourListLayout(parallel::Backend backend)
-{
-  return backend == parallel::Backend::cuda ? NeighbourListLayout::slices : NeighbourListLayout::rows;
-}
 
 // Where the row of particle i lies in a list's indices: entries first, first + stride, ...,
 // up to (not including) end. counts empty: rows (CSR), else slices (see the header).

@@ -4,7 +4,7 @@
 #include "parallel/Vec3.hpp"
 #include "sph/CellGrid.hpp"
 #include "sph/CorrectionSettings.hpp"
-#include "sph/CsrNeighbourView.hpp"
+#include "sph/NeighbourListLayout.hpp"
 #include "sph/WallViscousTerm.hpp"
 
 #include <array>

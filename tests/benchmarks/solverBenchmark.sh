@@ -21,13 +21,15 @@
 # build (positions twice, the list written) and the sort (every field gathered, ~250 B).
 # Neighbours per particle: 4/3 pi s^3 - 1 for support s delta0. Neighbour data is assumed
 # to come from cache (particles sorted by cell), so this is a floor, not a model.
-# The arithmetic floor (flops per particle-step over the measured fp32 rate), counted per
-# neighbour pair from the pair loops (an FMA is 2 flops; rij, r^2, sqrt and the kernel's
-# dW/dr, ~25, in each): correction (10)-(11) 185 (e = rij/r, the 6 + 10 + 10 + 15 moment
-# sums of CorrectionSums::addPair), grad u + lap u 65, grad p + L1 35, continuity L2 35,
+# The arithmetic floor (flops per particle-step over the measured fp32 rate), per neighbour
+# pair (an FMA is 2 flops; rij, r^2, sqrt and the kernel's dW/dr, ~25, in each pass):
+# correction (10)-(11) 185, counted from CorrectionSums::addPair (e = rij/r, the 6 + 10 +
+# 10 + 15 moment sums); the others estimated from the number of sums each pass keeps, not
+# counted instruction by instruction: grad u + lap u 65, grad p + L1 35, continuity L2 35,
 # the boundary pass 60 over ~10 % of the particles; twice (two stages); shifting 30; the
 # list build 45 (rij, r^2 and the test, ~9, for each of ~2.5 candidates per neighbour,
 # counted and filled): 727 flops per neighbour per particle-step. The floor is the larger.
+# Double rows use the same fp32 rate, which understates their arithmetic floor.
 # Then the variants, each measured twice in turn (A B A B) on the 10^6 float support 3
 # cavity: the kernels specialised on the scene against the general path on the paper's
 # cavity (symmetry planes on z, no periodic axis: sphSchemes specialisedKernels yes | no),

@@ -29,6 +29,11 @@ TEST(CoupledStepAllocation, AWarmStepWithASinkingSphereAllocatesNothing)
   EXPECT_EQ(test::hostAllocations() - before, 0) << "allocations in 10 warm steps";
   ASSERT_FALSE(solver.checkStability().has_value());
   EXPECT_LT(solver.bodies()[0].state.velocity.y(), 0.0) << "the sphere sinks";
+  // The counter sees the solver's arrays: building another solver allocates.
+  const long beforeBuild = test::hostAllocations();
+  solids::CoupledSolver<double> other(parallel::Exec::cpu(), c.settings, c.store, c.bodies, o.gravity, 0.0);
+  other.step(0.0);
+  EXPECT_GT(test::hostAllocations() - beforeBuild, 10);
 }
 
 }  // namespace

@@ -45,6 +45,7 @@ TEST_P(FluidStepAllocation, AWarmStepAllocatesNothing)
   s.dt = sph::timeStep({delta0, s.cs, s.nu, 0.1, 1.0});
   sph::FluidSolver<double> solver(parallel::Exec::cpu(), s, test::boxStore(d, delta0, 1000));
   ASSERT_EQ(solver.nonPeriodicPath(), sc.specialised && !sc.periodicZ);
+  ASSERT_EQ(solver.neighbourListLayout(), sc.layout);
   for (int k = 0; k < 3; ++k)
     solver.step();
   // 30 steps: the noShifting scene's pair count creeps up all along (the particles

@@ -260,6 +260,8 @@ TEST_P(FluidStep, TheNeighbourListsLayoutsGiveTheSameRunBitwise)
     sph::FluidSolver<double> slices(exec, s, start);
     s.neighbourListLayout = sph::NeighbourListLayout::rows;
     sph::FluidSolver<double> rows(exec, s, start);
+    ASSERT_EQ(slices.neighbourListLayout(), sph::NeighbourListLayout::slices);
+    ASSERT_EQ(rows.neighbourListLayout(), sph::NeighbourListLayout::rows);
     for (int k = 0; k < 20; ++k) {
       slices.step();
       rows.step();
