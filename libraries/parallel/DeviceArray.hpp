@@ -2,6 +2,7 @@
 // DeviceArray<T>: an owning array of trivially copyable T in the memory space of an
 // execution space (host memory for the CPU back-end, device memory for CUDA). Kernels get
 // it as a Span (view()). Data crosses to the host only through copyToHost/copyFromHost.
+#include "parallel/CopyStream.hpp"
 #include "parallel/DeviceMemory.hpp"
 #include "parallel/Exec.hpp"
 #include "parallel/Span.hpp"
@@ -137,6 +138,13 @@ public:
   {
     resize(src.n_);
     copyBytes(space_, ptr_, src.space_, src.ptr_, bytes());
+  }
+  // The same, the copy queued on `stream` (ordered after its last follow(); src must stay
+  // unchanged until stream.synchronize()). Resizing may allocate: size it beforehand.
+  void assign(const DeviceArray& src, CopyStream& stream)
+  {
+    resize(src.n_);
+    stream.copy(space_, ptr_, src.space_, src.ptr_, bytes());
   }
 
 private:

@@ -85,22 +85,36 @@ void ParticleStore<Real>::setBodyFrame(bool on)
 }
 
 template <class Real>
+template <class CopyField>
+void ParticleStore<Real>::assignFields(const ParticleStore& src, CopyField&& copyField)
+{
+  copyField(position_, src.position_);
+  copyField(velocity_, src.velocity_);
+  copyField(normal_, src.normal_);
+  copyField(rho_, src.rho_);
+  copyField(p_, src.p_);
+  copyField(mass_, src.mass_);
+  copyField(area_, src.area_);
+  copyField(kind_, src.kind_);
+  copyField(bodyId_, src.bodyId_);
+  bodyFrame_ = src.bodyFrame_;
+  copyField(bodyPosition_, src.bodyPosition_);  // size 0 when src has no body frame
+  copyField(bodyNormal_, src.bodyNormal_);
+  n_ = src.n_;
+}
+
+template <class Real>
 void ParticleStore<Real>::assign(const ParticleStore& src)
 {
   if (&src == this) return;
-  position_.assign(src.position_);
-  velocity_.assign(src.velocity_);
-  normal_.assign(src.normal_);
-  rho_.assign(src.rho_);
-  p_.assign(src.p_);
-  mass_.assign(src.mass_);
-  area_.assign(src.area_);
-  kind_.assign(src.kind_);
-  bodyId_.assign(src.bodyId_);
-  bodyFrame_ = src.bodyFrame_;
-  bodyPosition_.assign(src.bodyPosition_);  // size 0 when src has no body frame
-  bodyNormal_.assign(src.bodyNormal_);
-  n_ = src.n_;
+  assignFields(src, [](auto& dst, const auto& from) { dst.assign(from); });
+}
+
+template <class Real>
+void ParticleStore<Real>::assign(const ParticleStore& src, parallel::CopyStream& stream)
+{
+  if (&src == this) return;
+  assignFields(src, [&stream](auto& dst, const auto& from) { dst.assign(from, stream); });
 }
 
 template <class Real>

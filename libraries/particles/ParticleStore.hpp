@@ -29,6 +29,7 @@
 // read): otherwise their arrays and spans have length 0, so that a fluid-only case
 // carries, copies and reorders nothing for them (DESIGN.md, "skip what a scene doesn't
 // need"). Kernels touch them only where solids exist.
+#include "parallel/CopyStream.hpp"
 #include "parallel/DeviceArray.hpp"
 #include "parallel/Exec.hpp"
 #include "parallel/Index.hpp"
@@ -95,6 +96,9 @@ public:
   // Copies every field of `src` (any memory space) into this store, in this store's
   // memory space, resizing it to src.size(); the body frame too (on or off as in src).
   void assign(const ParticleStore& src);
+  // The same, every field's copy queued on `stream` (parallel/CopyStream.hpp): src must
+  // stay unchanged until stream.synchronize(), and this store unread till then.
+  void assign(const ParticleStore& src, parallel::CopyStream& stream);
 
   // Whether the store holds the body-frame fields bodyPosition and bodyNormal. Switching
   // on sizes them to size() and zeroes them; switching off releases them. resize, assign
@@ -130,6 +134,10 @@ public:
   const Array<Vec>& bodyNormal() const { return bodyNormal_; }      // size 0 without a body frame
 
 private:
+  // assign's body: copyField(dst, src) for every field, then the sizes and the body frame.
+  template <class CopyField>
+  void assignFields(const ParticleStore& src, CopyField&& copyField);
+
   parallel::Backend space_;
   Index n_ = 0;
   Array<Vec> position_, velocity_, normal_;

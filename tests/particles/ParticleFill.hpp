@@ -1,6 +1,7 @@
 #pragma once
 // Test helpers: fill a host ParticleStore with values that differ per particle and per
 // field, so that a wrong gather, a field mix-up or a lost precision shows.
+#include "parallel/Macros.hpp"
 #include "particles/ParticleStore.hpp"
 
 #include <gtest/gtest.h>
@@ -11,9 +12,9 @@ namespace gcsph::test {
 
 // The value of every field of particle `id` (the body-frame fields where the store has
 // them), exactly representable in float (multiples of 1/4 below 2^20), so float and
-// double stores compare exactly after conversions.
+// double stores compare exactly after conversions. Host and device (a kernel may fill).
 template <class Real>
-void fillParticle(typename particles::ParticleStore<Real>::View v, Index i, Index id)
+GCSPH_HD void fillParticle(typename particles::ParticleStore<Real>::View v, Index i, Index id)
 {
   const Real s = Real(id);
   v.position[i] = Vec3<Real>{s + Real(0.25), Real(2) * s, Real(-3) * s};

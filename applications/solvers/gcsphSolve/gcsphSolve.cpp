@@ -58,6 +58,7 @@
 #include "parallel/Backend.hpp"
 #include "parallel/DeviceMemory.hpp"
 #include "particles/CloudIO.hpp"
+#include "particles/HostMirror.hpp"
 #include "particles/ParticleSelection.hpp"
 #include "particles/ParticleStore.hpp"
 #include "solids/ContactLogRows.hpp"
@@ -130,6 +131,7 @@ public:
       throw core::Error("cannot write " + diagnosticsFile_.string());
     if (coupled_)
       startBodies();
+    mirror_ = std::make_unique<particles::HostMirror<Real>>(fluid().store());  // its memory, before the loop
   }
 
   int loop()
@@ -313,15 +315,18 @@ private:
     log_.info(os.str());
   }
 
-  // Writes time t: the host copy of the particles, the bodies' state and loads, the
-  // contacts and the diagnostics are taken here, at the end of the step; the clouds, the
-  // commit of the time folder and the rows of the series files follow on the write thread
-  // (writeInBackground yes: the next steps run meanwhile) or here (no). Either way the
-  // files are the same; the log line "Wrote time" comes once the folder is committed.
+  // Writes time t: the particles' state (HostMirror::capture: on CUDA a device snapshot,
+  // whose copy to the host runs on a second stream), the bodies' state and loads, the
+  // contacts and the diagnostics are taken here, at the end of the step; the copy to the
+  // host, the clouds, the commit of the time folder and the rows of the series files
+  // follow on the write thread (writeInBackground yes: the next steps run meanwhile) or
+  // here (no). Either way the files are the same; the log line "Wrote time" comes once the
+  // folder is committed.
   void writeTime(double t)
   {
     const std::string name = core::timeName(t, control_.timePrecision);
-    auto host = std::make_shared<const Store<Real>>(fluid().store(), parallel::Backend::cpu);
+    finishWrites();  // the previous write is done with the mirror before it takes this state
+    mirror_->capture(fluid().store());
     const Index nf = fluid().fluidCount();
     auto writer = std::make_shared<core::TimeFolderWriter>(caseDir_, name);
     std::vector<solids::BodyRecord> bodies;
@@ -350,14 +355,15 @@ private:
     diag << name << ' ' << num(d.kineticEnergy, 10) << ' ' << num(d.maxSpeed, 10) << ' ' << num(d.minDensityRatio, 10)
          << ' ' << num(d.maxDensityRatio, 10) << ' ' << d.fallbacksB << ' ' << d.fallbacksBhat << ' '
          << d.boundaryFallbacks << ' ' << d.guardInterventions << '\n';
-    // The rest touches only the host copies, the files and the series writers (which only
-    // jobs use after the start): safe on the write thread, one job at a time.
-    core::BackgroundTask::Job job = [this, host, nf, writer, name, rows = std::move(rows),
-                                     contacts = std::move(contacts), diagRow = diag.str(), line] {
+    // The rest touches only the mirror, the host copies, the files and the series writers
+    // (which only jobs use after the start): safe on the write thread, one job at a time.
+    core::BackgroundTask::Job job = [this, nf, writer, name, rows = std::move(rows), contacts = std::move(contacts),
+                                     diagRow = diag.str(), line] {
       try {
-        particles::writeCloud(writer->path(), "fluid", slice(*host, 0, nf), particles::CloudLayout::fluid,
+        const Store<Real>& host = mirror_->host();
+        particles::writeCloud(writer->path(), "fluid", slice(host, 0, nf), particles::CloudLayout::fluid,
                               control_.writeFormat, name);
-        particles::writeCloud(writer->path(), "boundary", slice(*host, nf, host->size()),
+        particles::writeCloud(writer->path(), "boundary", slice(host, nf, host.size()),
                               particles::CloudLayout::boundary, control_.writeFormat, name);
         writer->commit();
       } catch (const std::exception& e) {
@@ -420,8 +426,9 @@ private:
   std::filesystem::path diagnosticsFile_;
   std::size_t memoryBeforeSolver_ = 0;    // parallel::memoryInUse before the solver was built
   std::size_t memoryAfterFirstStep_ = 0;  // ... and after its first step (-profile)
-  // Last: destroyed first, so a write in progress finishes while the series writers it
-  // appends to still exist (the destructor waits; an uncollected failure goes to stderr).
+  std::unique_ptr<particles::HostMirror<Real>> mirror_;  // the particles' state of a write
+  // Last: destroyed first, so a write in progress finishes while the mirror and the series
+  // writers it uses still exist (the destructor waits; an uncollected failure goes to stderr).
   core::BackgroundTask writes_;
 };
 
