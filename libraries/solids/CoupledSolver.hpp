@@ -166,6 +166,8 @@ public:
   bool restoreContact(const std::filesystem::path& timeDir);
 
   const sph::FluidSolver<Real>& fluid() const { return fluid_; }
+  // FluidSolver::renewNeighbours: the next step sorts and builds its neighbour list.
+  void renewNeighbours() { fluid_.renewNeighbours(); }
   const Store& store() const { return fluid_.store(); }
   Index fluidCount() const { return fluid_.fluidCount(); }
   const parallel::Exec& exec() const { return fluid_.exec(); }

@@ -10,9 +10,11 @@
 // r2 = |rij|^2 < R^2, rij = x_i - x_j taken as the minimum image on periodic axes
 // (PeriodicBox::minimumImage). Here j comes in ascending sorted-array index.
 //
-// The list is exact for the positions it was built from (CsrNeighbourList::build); rebuild
-// it whenever the positions change. No r2 < R^2 test is repeated here: the build applied it
-// to these same positions with the same arithmetic.
+// The list is exact for the positions it was built from (CsrNeighbourList::build): no
+// r2 < R^2 test is needed there, the build applied it to these same positions with the same
+// arithmetic (cutoff2 = +inf, the default, repeats none). A list built with a skin (for
+// R + s, FluidSolverSettings::neighbourListSkin) stays valid while particles move up to s/2;
+// its view then has cutoff2 = R^2 and skips the pairs beyond R at the current positions.
 //
 // Two layouts of the same list (issue 7; NeighbourListLayout, chosen when the list is
 // built, read through the same view, so every pass takes either):
@@ -36,6 +38,7 @@
 #include "sph/NeighbourListLayout.hpp"
 #include "sph/PeriodicBox.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace gcsph::sph {
@@ -62,6 +65,7 @@ struct CsrNeighbourView {
   parallel::Span<const Index> offsets{};         // rows: size() + 1; slices: slices + 1
   parallel::Span<const Index> indices{};         // offsets.back() entries
   parallel::Span<const Index> counts{};          // slices: size(); rows: empty
+  Real cutoff2 = Real(INFINITY);                 // R^2 of a list with a skin (see the header)
 
   GCSPH_HD Index size() const { return positions.size(); }
   GCSPH_HD Index neighbourCount(Index i) const
@@ -78,7 +82,8 @@ struct CsrNeighbourView {
       const Index j = indices[k];
       Vec3<Real> rij = xi - positions[j];
       if constexpr (AnyPeriodic) rij = box.minimumImage(rij);
-      f(j, rij, norm2(rij));
+      const Real r2 = norm2(rij);
+      if (r2 < cutoff2) f(j, rij, r2);
     }
   }
 
@@ -86,7 +91,7 @@ struct CsrNeighbourView {
   {
     if (box.anyPeriodic())
       throw std::logic_error("CsrNeighbourView::withoutPeriodicAxes: the box has a periodic axis; use the general view");
-    return CsrNeighbourView<Real, false>{box, positions, offsets, indices, counts};
+    return CsrNeighbourView<Real, false>{box, positions, offsets, indices, counts, cutoff2};
   }
 };
 

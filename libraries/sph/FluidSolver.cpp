@@ -72,31 +72,48 @@ struct CountInt {
   GCSPH_HD Index operator()(Index i) const { return v[i]; }
 };
 
-// Over the fluid range [0, nFluid) of the canonical order.
+// Over the fluid particles (the store is in cell order, fluid and boundary mixed): a
+// boundary particle gives the reduction's neutral value.
 template <class Real> struct KineticEnergy {
+  parallel::Span<const ParticleKind> kind;
   parallel::Span<const Real> mass;
   parallel::Span<const Vec3<Real>> u;
   GCSPH_HD double operator()(Index i) const
   {
+    if (kind[i] != ParticleKind::fluid)
+      return 0.0;
     return 0.5 * static_cast<double>(mass[i]) * static_cast<double>(norm2(u[i]));
   }
 };
 template <class Real> struct Speed {
+  parallel::Span<const ParticleKind> kind;
   parallel::Span<const Vec3<Real>> u;
-  GCSPH_HD double operator()(Index i) const { return static_cast<double>(norm(u[i])); }
+  GCSPH_HD double operator()(Index i) const
+  {
+    return kind[i] == ParticleKind::fluid ? static_cast<double>(norm(u[i])) : 0.0;
+  }
 };
 template <class Real> struct DensityRatio {
+  parallel::Span<const ParticleKind> kind;
   parallel::Span<const Real> rho;
   double invRho0;
-  GCSPH_HD double operator()(Index i) const { return static_cast<double>(rho[i]) * invRho0; }
+  double otherwise;  // +inf for a minimum, -inf for a maximum
+  GCSPH_HD double operator()(Index i) const
+  {
+    return kind[i] == ParticleKind::fluid ? static_cast<double>(rho[i]) * invRho0 : otherwise;
+  }
 };
-// max(|rho/rho0 - 1| / limit, |u| / cs), +inf for NaN anywhere in the particle's state.
+// max(|rho/rho0 - 1| / limit, |u| / cs), +inf for NaN anywhere in the particle's state;
+// 0 for a boundary particle.
 template <class Real> struct Severity {
+  parallel::Span<const ParticleKind> kind;
   parallel::Span<const Real> rho, p;
   parallel::Span<const Vec3<Real>> u, x;
   double invRho0, invLimit, invCs;
   GCSPH_HD double operator()(Index i) const
   {
+    if (kind[i] != ParticleKind::fluid)
+      return 0.0;
     const double d = std::fabs(static_cast<double>(rho[i]) * invRho0 - 1.0) * invLimit;
     const double s = static_cast<double>(norm(u[i])) * invCs;
     const double sum = static_cast<double>(rho[i]) + static_cast<double>(p[i]) +
@@ -108,11 +125,16 @@ template <class Real> struct Severity {
 };
 
 // Boundary particles: 2 where p from (25)/(27) is at or below the tensile limit of (4)
-// (EquationOfState::tensileLimit), where the inverse of (4) clamps rho to 0; 0 otherwise.
+// (EquationOfState::tensileLimit), where the inverse of (4) clamps rho to 0; 0 otherwise
+// (and for fluid particles).
 template <class Real> struct BoundaryCavitation {
+  parallel::Span<const ParticleKind> kind;
   parallel::Span<const Real> p;
   double pMin;
-  GCSPH_HD double operator()(Index i) const { return static_cast<double>(p[i]) <= pMin ? 2.0 : 0.0; }
+  GCSPH_HD double operator()(Index i) const
+  {
+    return kind[i] != ParticleKind::fluid && static_cast<double>(p[i]) <= pMin ? 2.0 : 0.0;
+  }
 };
 
 template <class T>
@@ -160,7 +182,8 @@ FluidSolver<Real>::FluidSolver(const parallel::Exec& exec, const FluidSolverSett
       store_(particles, exec.backend), eos_{static_cast<Real>(settings.rho0), static_cast<Real>(settings.cs),
                                             static_cast<Real>(settings.gamma)},
       kernel_(static_cast<Real>(settings.support * settings.delta0) / QuinticKernel<Real>::kappa),
-      box_(makeBox<Real>(settings)), search_(exec, box_, static_cast<Real>(settings.support * settings.delta0), Real(0),
+      box_(makeBox<Real>(settings)),
+      search_(exec, box_, static_cast<Real>((settings.support + settings.neighbourListSkin) * settings.delta0), Real(0),
               settings.neighbourCellsPerSupport,
               settings.neighbourListLayout.value_or(defaultNeighbourListLayout(exec.backend))),
       ws_(exec.backend), timer_(exec, settings.profile)
@@ -180,7 +203,9 @@ FluidSolver<Real>::FluidSolver(const parallel::Exec& exec, const FluidSolverSett
   const auto kinds = store_.kind().toHost();
   for (const auto k : kinds)
     nFluid_ += k == ParticleKind::fluid ? 1 : 0;
-  partitionFluidFirst();
+  // A list with a skin is rebuilt before any particle has moved half of it (a margin of
+  // 1e-3 of the skin for the rounding of the distances against R + s and R).
+  halfSkin_ = static_cast<Real>(0.5 * settings.neighbourListSkin * settings.delta0 * (1 - 1e-3));
 }
 
 template <class Real> void FluidSolver<Real>::partitionFluidFirst()
@@ -279,16 +304,33 @@ template <class Real> void FluidSolver<Real>::step()
 
 template <class Real> void FluidSolver<Real>::sortParticles()
 {
+  relist_ = !listValid_ || !(settings_.neighbourListSkin > 0);
+  if (!relist_) {
+    timer_.mark("neighbour list: motion since the build");
+    relist_ = !(search_.maxDisplacementSinceSort(store_.position().cview()) <= halfSkin_);
+  }
+  if (!relist_)
+    return;  // the list, and so the order, of the last sort serve this step too
+  timer_.mark("partition fluid first");
+  partitionFluidFirst();
   timer_.mark("sort by cell");
   store_.reorder(exec_, search_.sort(store_.position().cview()));
 }
 
 template <class Real> void FluidSolver<Real>::buildNeighbours()
 {
-  timer_.mark("neighbour list (CSR)");
-  const auto positions = store_.position().cview();
-  search_.buildCsr(positions, settings_.specialisedKernels);
-  nv_ = search_.csr(positions);
+  if (relist_) {
+    timer_.mark("neighbour list (CSR)");
+    const auto positions = store_.position().cview();
+    search_.buildCsr(positions, settings_.specialisedKernels);
+    nv_ = search_.csr(positions);
+    if (settings_.neighbourListSkin > 0) {  // built for R + s: the passes keep the pairs within R
+      const Real r = static_cast<Real>(settings_.support * settings_.delta0);
+      nv_.cutoff2 = r * r;
+    }
+    listValid_ = true;
+    ++listBuilds_;
+  }
   timer_.mark("integration");
   copyArray(exec_, u0_, store_.velocity());
   copyArray(exec_, rho0_, store_.rho());
@@ -368,8 +410,6 @@ template <class Real> void FluidSolver<Real>::guardBoxFaces()
 
 template <class Real> void FluidSolver<Real>::finishStep()
 {
-  timer_.mark("partition fluid first");
-  partitionFluidFirst();
   timer_.finish();
 }
 
@@ -383,13 +423,12 @@ template <class Real> std::optional<FluidSolverInstability> FluidSolver<Real>::c
   // checked: it follows their pressure.)
   const Index n = store_.size();
   const double pMin = static_cast<double>(eos_.tensileLimit());
-  const parallel::Span<const Real> pBoundary{c.p.data() + nFluid_, n - nFluid_};
-  if (n > nFluid_ && parallel::reduceMax<double>(exec_, n - nFluid_, BoundaryCavitation<Real>{pBoundary, pMin}, ws_) > 1.0) {
+  if (n > nFluid_ && parallel::reduceMax<double>(exec_, n, BoundaryCavitation<Real>{c.kind, c.p, pMin}, ws_) > 1.0) {
     const Store host(store_, parallel::Backend::cpu);
     const auto h = host.cview();
-    Index wi = nFluid_;
-    for (Index i = nFluid_; i < n; ++i)
-      if (static_cast<double>(h.p[i]) < static_cast<double>(h.p[wi]))
+    Index wi = -1;
+    for (Index i = 0; i < n; ++i)
+      if (h.kind[i] != ParticleKind::fluid && (wi < 0 || static_cast<double>(h.p[i]) < static_cast<double>(h.p[wi])))
         wi = i;
     FluidSolverInstability r;
     r.reason = "cavitation";
@@ -401,18 +440,20 @@ template <class Real> std::optional<FluidSolverInstability> FluidSolver<Real>::c
     r.z = static_cast<double>(h.position[wi].z);
     return r;
   }
-  const Severity<Real> sev{
-      c.rho, c.p, c.velocity, c.position, 1.0 / settings_.rho0, 1.0 / settings_.densityLimit, 1.0 / settings_.cs};
-  const double worst = parallel::reduceMax<double>(exec_, nFluid_, sev, ws_);
+  const Severity<Real> sev{c.kind, c.rho, c.p, c.velocity, c.position, 1.0 / settings_.rho0,
+                           1.0 / settings_.densityLimit, 1.0 / settings_.cs};
+  const double worst = nFluid_ > 0 ? parallel::reduceMax<double>(exec_, n, sev, ws_) : 0.0;
   if (worst <= 1.0)
     return std::nullopt;
   // Find the worst particle on the host (rare: the run is about to stop).
   const Store host(store_, parallel::Backend::cpu);
   const auto h = host.cview();
-  const Severity<Real> hs{h.rho, h.p, h.velocity, h.position, sev.invRho0, sev.invLimit, sev.invCs};
+  const Severity<Real> hs{h.kind, h.rho, h.p, h.velocity, h.position, sev.invRho0, sev.invLimit, sev.invCs};
   Index wi = 0;
   double wv = -1;
-  for (Index i = 0; i < nFluid_; ++i) {
+  for (Index i = 0; i < n; ++i) {
+    if (h.kind[i] != ParticleKind::fluid)
+      continue;
     const double s = hs(i);
     if (s > wv) {
       wv = s;
@@ -444,11 +485,16 @@ template <class Real> FluidSolverDiagnostics FluidSolver<Real>::diagnostics()
   const parallel::StageTimer::Scope stage(timer_, "diagnostics");
   const auto c = store_.cview();
   FluidSolverDiagnostics d;
-  d.kineticEnergy = parallel::reduceSum<double>(exec_, nFluid_, KineticEnergy<Real>{c.mass, c.velocity}, ws_);
-  d.maxSpeed = nFluid_ > 0 ? parallel::reduceMax<double>(exec_, nFluid_, Speed<Real>{c.velocity}, ws_) : 0.0;
-  const DensityRatio<Real> ratio{c.rho, 1.0 / settings_.rho0};
-  d.minDensityRatio = nFluid_ > 0 ? parallel::reduceMin<double>(exec_, nFluid_, ratio, ws_) : 1.0;
-  d.maxDensityRatio = nFluid_ > 0 ? parallel::reduceMax<double>(exec_, nFluid_, ratio, ws_) : 1.0;
+  const Index n = store_.size();
+  d.kineticEnergy = parallel::reduceSum<double>(exec_, n, KineticEnergy<Real>{c.kind, c.mass, c.velocity}, ws_);
+  d.maxSpeed = nFluid_ > 0 ? parallel::reduceMax<double>(exec_, n, Speed<Real>{c.kind, c.velocity}, ws_) : 0.0;
+  const double inf = std::numeric_limits<double>::infinity();
+  d.minDensityRatio =
+      nFluid_ > 0 ? parallel::reduceMin<double>(exec_, n, DensityRatio<Real>{c.kind, c.rho, 1.0 / settings_.rho0, inf}, ws_)
+                  : 1.0;
+  d.maxDensityRatio =
+      nFluid_ > 0 ? parallel::reduceMax<double>(exec_, n, DensityRatio<Real>{c.kind, c.rho, 1.0 / settings_.rho0, -inf}, ws_)
+                  : 1.0;
   d.fallbacksB = fallbacks_.b;
   d.fallbacksBhat = fallbacks_.bhat;
   d.boundaryFallbacks = boundaryFallbacks_;

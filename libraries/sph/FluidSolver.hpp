@@ -4,15 +4,20 @@
 // and the boundary particles, written once for the CPU and CUDA back-ends.
 //
 // One step (step()):
-//   1. sort by cell and build the CSR neighbour list (positions are fixed during the two
-//      stages, so one list serves both evaluations of F);
+//   1. the neighbour list: a stable partition (fluid particles first, then boundary
+//      particles, each in the order they had), the sort by cell and the CSR list
+//      (positions are fixed during the two stages, so one list serves both evaluations of
+//      F) -- every step, or, with a list skin s (FluidSolverSettings::neighbourListSkin),
+//      only when a particle has moved s delta0 / 2 since the last build, after
+//      renewNeighbours() and at the first step; the other steps keep the order and the list;
 //   2. save f^n = (u, rho) of the fluid;
 //   3. F(f^n), predictor (20); F(f*), corrector (21)-(22); p from (4) after each stage;
-//   4. positions (23), shifting (17)-(19) (only fluid), the wall guard (FluidStepGuard.hpp);
-//   5. stable partition: fluid particles first, then boundary particles, each in the
-//      order of the cell sort. Between steps the store is in this canonical order, which is
-//      also the order of the written clouds (fluid, then boundary): a run restarted from a
-//      time folder continues bit for bit as the uninterrupted run (on one back-end).
+//   4. positions (23), shifting (17)-(19) (only fluid), the wall guard (FluidStepGuard.hpp).
+// Between steps the store is in the order of the last sort; the written clouds are its
+// fluid particles and then its boundary particles, each in that order, which is what the
+// partition of step 1 makes of it: a run restarted from a time folder continues bit for
+// bit as the uninterrupted run (on one back-end), with a list skin too when the writer
+// called renewNeighbours() at the write (gcsphSolve does).
 //
 // One evaluation of F (evaluateRates), at the state the store holds:
 //   V = m / rho for all; the correction pass B (10), Bhat (11), recomputed at EVERY stage
@@ -64,8 +69,8 @@ template <class Real> class FluidSolver {
 public:
   using Store = particles::ParticleStore<Real>;
 
-  // Takes the particles (any memory space; moved to exec's) and puts them in the
-  // canonical order (fluid first). Throws core::Error for bad settings.
+  // Takes the particles (any memory space; moved to exec's). Throws core::Error for bad
+  // settings.
   FluidSolver(const parallel::Exec& exec, const FluidSolverSettings& settings, const Store& particles);
 
   // One time step (see above). Throws DomainCheckError if a particle left the box on a
@@ -73,14 +78,14 @@ public:
   void step();
 
   // The phases of step(), in its order (see above).
-  void sortParticles();   // sort by cell (DomainCheckError as step), the store reordered
-  void buildNeighbours(); // the step's CSR list at the current positions; saves f^n
+  void sortParticles();   // partition + sort by cell (DomainCheckError as step), or nothing (header, 1.)
+  void buildNeighbours(); // the step's CSR list at the current positions (or the kept one); saves f^n
   void evaluateRates();   // F at the state the store holds (the step's list)
   void predictorStage();  // (20)
   void correctorStage();  // (21)-(22), then the positions (23)
   void shiftParticles();  // (17)-(19) (nothing when beta = 0)
   void guardBoxFaces();   // FluidStepGuard at the box faces, counted
-  void finishStep();      // the canonical order: fluid first
+  void finishStep();      // closes the step's profile
 
   // Between the phases: writable fields of the store (same order as store()); the step's
   // neighbour list (valid from buildNeighbours() to finishStep()); grad^c u of every
@@ -109,9 +114,14 @@ public:
   // when settings.profile is on (empty otherwise). Waits for queued work.
   std::vector<parallel::StageTimer::Stage> profile() { return timer_.totals(); }
 
-  // The particles, fluid first ([0, fluidCount())), then boundary, between steps.
+  // The particles, in the order of the last sort (see the header), between steps.
   const Store& store() const { return store_; }
-  Index fluidCount() const { return nFluid_; }
+  Index fluidCount() const { return nFluid_; }  // how many of them are fluid
+  // The next step sorts and builds its list whatever the particles' motion (with a list
+  // skin; without one every step does): call it where a run may be restarted (a write).
+  void renewNeighbours() { listValid_ = false; }
+  // How many times the neighbour list was built since the start.
+  long long neighbourListBuilds() const { return listBuilds_; }
   const FluidSolverSettings& settings() const { return settings_; }
   const parallel::Exec& exec() const { return exec_; }
   EquationOfState<Real> equationOfState() const { return eos_; }
@@ -132,6 +142,10 @@ private:
   FluidSolverSettings settings_;
   Store store_;
   Index nFluid_ = 0;
+  Real halfSkin_ = 0;        // the motion after which a list with a skin is rebuilt [m]
+  bool listValid_ = false;   // the list (and the order) may be kept for the next step
+  bool relist_ = true;       // this step sorted and builds its list
+  long long listBuilds_ = 0;
   EquationOfState<Real> eos_;
   QuinticKernel<Real> kernel_;
   PeriodicBox<Real> box_;

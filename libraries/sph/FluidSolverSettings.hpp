@@ -42,6 +42,16 @@ struct FluidSolverSettings {
   // auto | rows | slices): a speed choice, the same neighbours in the same order (bit for
   // bit the same run). Empty (auto): defaultNeighbourListLayout of the back-end.
   std::optional<NeighbourListLayout> neighbourListLayout;
+  // Skin of the stored neighbour list, in delta0 (issue 7; sphSchemes neighbourListSkin):
+  // 0 sorts and rebuilds the list every step (exact for the step's positions). s > 0
+  // builds it for R + s delta0 and keeps it, and the cell order, over the steps until a
+  // particle has moved s delta0 / 2 since the build (a Verlet list): every pair within R is
+  // still in it, the passes skip the pairs beyond R. The same neighbours, summed in the
+  // order of the last sort: without shifting the run agrees with s = 0 to round-off (not bit
+  // for bit); with it, to ~1e-6 of the velocity in the tests: shifting (17), a sum cut
+  // hard at R, runs after the position update and sees the pairs within R there, where a
+  // list of every step holds those of the step's start (tests/sph/NeighbourListSkinTest.cpp).
+  double neighbourListSkin = 0;
   // Kernels specialised on the scene (issue 7; sphSchemes specialisedKernels yes | no): a
   // box without periodic axes runs the neighbour build and every pass of the step without
   // the minimum image (CsrNeighbourView<Real, false>); bit for bit the general path's

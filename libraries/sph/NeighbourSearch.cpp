@@ -1,6 +1,7 @@
 // Kernel source (KERNEL_SOURCES): compiled by nvcc when the CUDA back-end is built.
 #include "sph/NeighbourSearch.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -47,6 +48,16 @@ bool NeighbourSearch<Real>::needsResort(parallel::Span<const Vec3<Real>> sortedP
       exec_, sortedPositions.size(), Displacement2<Real>{grid().box, sortedPositions, atSort_.cview()}, ws_);
   const Real half = Real(0.5) * grid().skin();
   return !(maxMove2 <= half * half);  // NaN moves ask for a sort (which reports them)
+}
+
+template <class Real>
+Real NeighbourSearch<Real>::maxDisplacementSinceSort(parallel::Span<const Vec3<Real>> sortedPositions)
+{
+  if (!sorted_ || sortedPositions.size() != atSort_.size()) return Real(INFINITY);
+  if (sortedPositions.size() == 0) return Real(0);
+  const Real maxMove2 = parallel::reduceMax<Real>(
+      exec_, sortedPositions.size(), Displacement2<Real>{grid().box, sortedPositions, atSort_.cview()}, ws_);
+  return maxMove2 == maxMove2 ? std::sqrt(maxMove2) : Real(INFINITY);  // NaN: +inf (a sort reports it)
 }
 
 template <class Real>

@@ -52,6 +52,9 @@ public:
   // True when no sort was made yet, the particle count changed, or a particle moved more
   // than skin/2 since the last sort. sortedPositions: current positions in sorted order.
   bool needsResort(parallel::Span<const Vec3<Real>> sortedPositions);
+  // The largest distance a particle moved since the last sort (minimum image), +inf when
+  // none was made, the count changed or a position is not finite. sortedPositions as above.
+  Real maxDisplacementSinceSort(parallel::Span<const Vec3<Real>> sortedPositions);
 
   // The cell walk over the sorted positions.
   CellWalkView<Real> cellWalk(parallel::Span<const Vec3<Real>> sortedPositions) const;

@@ -30,7 +30,8 @@
 // particles) from the current positions only, ShiftingApply moves and corrects. The
 // neighbour view may be a list built a little earlier (before the position update of the
 // step): pairs are re-tested against R here, and pairs that came within R since the build
-// are missed (they carry the smallest weights, (rbar/R)^2). Because (17) is not weighted by
+// are missed (they carry the smallest weights, (rbar/R)^2), unless the list has a skin
+// (FluidSolverSettings::neighbourListSkin), which holds them. Because (17) is not weighted by
 // the kernel, its sum jumps where a neighbour crosses R: pairs within a relative 1e-6 of R
 // are left out, so that a lattice with sites exactly at R (r = 3 delta0 on the lattice)
 // gives a symmetric sum whatever the round-off of each pair's r^2.

@@ -37,16 +37,18 @@
 # cavity: neighbourCellsPerSupport), the stored list in slices against rows (sphSchemes
 # neighbourList), and the time folders written on a host thread against
 # in the step (controlDict writeInBackground, a write every STEPS/4 steps; the loop's wall
-# time, since the writes are host work outside the device stages), and what those writes
-# in the background cost against a run that writes only at its end; each with the ratio of
-# the means.
+# time, since the writes are host work outside the device stages), what those writes in
+# the background cost against a run that writes only at its end, and the neighbour list
+# kept over the steps with a skin of 0.1 delta0 against a list built every step (sphSchemes
+# neighbourListSkin; the run starts from rest, so the list outlives more steps than in a
+# developed flow: the log says how many builds); each with the ratio of the means.
 # Usage: tests/benchmarks/solverBenchmark.sh BIN_DIR
 # Environment: STEPS (100), SIZES (fluid particles, "1e5 1e6 4e6"), PRECISIONS ("float
 # double"), SUPPORTS ("3 2.4"), OUT (logs; default a temporary folder), CHECK (1: run step 2),
 # BACKEND (cuda; cpu runs the same table on the host, e.g. to try the script out),
 # VELOCITY_DERIVATIVES (sphSchemes velocityDerivatives: ownPass | correctionPass; default
 # the tutorial's), VARIANT_SIZE (fluid particles of the variants, 1e6; 0 skips them),
-# VARIANTS (which: "specialised cells layout writes writecost", the default, or a subset).
+# VARIANTS (which: "specialised cells layout writes writecost skin", the default, or a subset).
 set -uo pipefail
 [ $# -ge 1 ] || { sed -n 2,46p "$0"; exit 2; }
 bin=$(cd "$1" && pwd)
@@ -123,7 +125,7 @@ printf '%s\n' "${rows[@]}"
 
 # The variants: A B A B, then the ratio of the means (B / A: above 1, A is faster).
 vsize=${VARIANT_SIZE:-1e6}
-want() { case " ${VARIANTS:-specialised cells layout writes writecost} " in *" $1 "*) return 0 ;; esac; return 1; }
+want() { case " ${VARIANTS:-specialised cells layout writes writecost skin} " in *" $1 "*) return 0 ;; esac; return 1; }
 variant() { # metric (ms | wallMs), title, A label, B label, then A's settings, "--", B's settings
     local metric=$1 title=$2 la=$3 lb=$4 a=() b=() k msA=() msB=()
     shift 4
@@ -152,6 +154,8 @@ if [ "$vsize" != 0 ]; then
         "${writes[@]}" system/controlDict:writeInBackground=yes -- "${writes[@]}" system/controlDict:writeInBackground=no
     want writecost && variant wallMs "cavity (periodic z), writes in the background" "a write at the end" \
         "a write every $(( steps / 4 > 0 ? steps / 4 : 1 )) steps" -- "${writes[@]}" system/controlDict:writeInBackground=yes
+    want skin && variant ms "cavity (periodic z)" "list every step" "skin 0.1 delta0" \
+        system/sphSchemes:neighbourListSkin=0 -- system/sphSchemes:neighbourListSkin=0.1
 fi
 rm -rf "$work"
 exit $status

@@ -14,7 +14,7 @@ cmake --preset cuda-device > /dev/null
 # Only what runs there: the executables with device code and the applications of the device
 # scripts (a whole build of the preset takes twice as long on a 2-core machine).
 targets=(gcsphSolve gcsphFillFluid gcsphDictionary gcsphCheckParticles gcsphMeshSolids gcsphSample deviceBandwidth
-         gcsphCloudIOTest gcsphHostMirrorTest gcsphNeighbourSearchTests gcsphParticleStoreTest parallelSumByKeyTest
+         gcsphCloudIOTest gcsphHostMirrorTest gcsphNeighbourSearchTests gcsphParticleStoreTest sphNeighbourListSkinTest parallelSumByKeyTest
          parallelTests solidsCoupledSolverTest solidsCouplingKernelsTest sphFluidStepTest
          sphOperatorsTest sphSolverTest gcsphOperatorBenchmark gcsphNeighbourBenchmark gcsphParallelBenchmark
          ${GCSPH_DEVICE_EXTRA_TARGETS:-})

@@ -43,12 +43,13 @@ Vector3d hydrodynamicForce(const solids::BodyLoads& l)
   return l.pressureForce + l.viscousForce;
 }
 
-double maxFluidSpeed(const particles::ParticleStore<double>& store, Index nFluid)
+double maxFluidSpeed(const particles::ParticleStore<double>& store)
 {
   const particles::ParticleStore<double> h(store, parallel::Backend::cpu);
   double m = 0;
-  for (Index i = 0; i < nFluid; ++i)
-    m = std::max(m, norm(h.cview().velocity[i]));
+  for (Index i = 0; i < h.size(); ++i)
+    if (h.cview().kind[i] == particles::ParticleKind::fluid)
+      m = std::max(m, norm(h.cview().velocity[i]));
   return m;
 }
 
@@ -86,7 +87,7 @@ TEST(CoupledSolver, FixedSphereFeelsTheBuoyancy)
     }
     const Vector3d f = hydrodynamicForce(solver.loads()[0]);
     std::printf("fixed sphere, g %+.2f y: after 20 steps |F - B|/|B| = %.3g, max fluid |u| = %.3g m/s\n", -sign * 9.81,
-                (f - archimedes).norm() / archimedes.norm(), maxFluidSpeed(solver.store(), solver.fluidCount()));
+                (f - archimedes).norm() / archimedes.norm(), maxFluidSpeed(solver.store()));
     EXPECT_LT((f - archimedes).norm(), 0.01 * archimedes.norm()) << f.transpose();
     EXPECT_GT(f.dot(-o.gravity), 0.0) << "buoyancy points against g";
     const solids::RigidBodyState& s = solver.bodies()[0].state;
@@ -121,7 +122,7 @@ TEST(CoupledSolver, NeutrallyBuoyantFreeSphereStaysAtRest)
   EXPECT_LT(s.velocity.norm(), 0.01 * g * t);
   EXPECT_LT((s.position - o.centre).norm(), 1e-3 * o.delta0);
   EXPECT_LT(s.angularVelocity.norm() * o.radius, 0.01 * g * t);
-  EXPECT_LT(maxFluidSpeed(solver.store(), solver.fluidCount()), 0.01 * g * t);
+  EXPECT_LT(maxFluidSpeed(solver.store()), 0.01 * g * t);
   EXPECT_EQ(solver.diagnostics().guardInterventions, 0);
 }
 
@@ -410,6 +411,6 @@ TEST(CoupledSolverCuda, AgreesWithTheCpu)
     dp = std::max(dp, std::abs(ca.p[i] - cb.p[i]));
     pScale = std::max(pScale, std::abs(ca.p[i]));
   }
-  EXPECT_LT(du, 1e-6 * maxFluidSpeed(cpu.store(), cpu.fluidCount()) + 1e-15);
+  EXPECT_LT(du, 1e-6 * maxFluidSpeed(cpu.store()) + 1e-15);
   EXPECT_LT(dp, 1e-6 * pScale + 1e-12);
 }

@@ -22,6 +22,7 @@ struct Scene {
   bool specialised;
   double beta;
   sph::NeighbourListLayout layout = sph::NeighbourListLayout::slices;  // the GPU's default
+  double skin = 0;  // FluidSolverSettings::neighbourListSkin
 };
 
 class FluidStepAllocation : public ::testing::TestWithParam<Scene> {};
@@ -42,6 +43,7 @@ TEST_P(FluidStepAllocation, AWarmStepAllocatesNothing)
   s.Gamma = 10;
   s.specialisedKernels = sc.specialised;
   s.neighbourListLayout = sc.layout;
+  s.neighbourListSkin = sc.skin;
   s.dt = sph::timeStep({delta0, s.cs, s.nu, 0.1, 1.0});
   sph::FluidSolver<double> solver(parallel::Exec::cpu(), s, test::boxStore(d, delta0, 1000));
   ASSERT_EQ(solver.nonPeriodicPath(), sc.specialised && !sc.periodicZ);
@@ -51,6 +53,7 @@ TEST_P(FluidStepAllocation, AWarmStepAllocatesNothing)
   // 30 steps: the noShifting scene's pair count creeps up all along (the particles
   // cluster), which reallocated the CSR list at new maxima before it had headroom.
   std::string allocating;
+  const long long builds = solver.neighbourListBuilds();
   for (int k = 4; k <= 33; ++k) {
     const long before = test::hostAllocations();
     solver.step();
@@ -58,6 +61,8 @@ TEST_P(FluidStepAllocation, AWarmStepAllocatesNothing)
       allocating += " step " + std::to_string(k) + ": " + std::to_string(n);
   }
   EXPECT_EQ(allocating, "") << "warm steps that allocated";
+  if (sc.skin > 0)  // the kept list's steps and its rebuilds both ran
+    EXPECT_GT(solver.neighbourListBuilds(), builds) << "no rebuild in the warm steps";
   ASSERT_FALSE(solver.checkStability().has_value());
   // The counter sees the solver's arrays: building another solver allocates.
   const long beforeBuild = test::hostAllocations();
@@ -71,7 +76,8 @@ INSTANTIATE_TEST_SUITE_P(Scenes, FluidStepAllocation,
                                            Scene{"symmetryZGeneral", false, false, 0.01},
                                            Scene{"noShifting", false, true, 0.0},
                                            Scene{"periodicZ", true, true, 0.01},
-                                           Scene{"rowsLayout", false, true, 0.0, sph::NeighbourListLayout::rows}),
+                                           Scene{"rowsLayout", false, true, 0.0, sph::NeighbourListLayout::rows},
+                                           Scene{"listSkin", false, true, 0.01, sph::NeighbourListLayout::slices, 0.01}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -124,8 +124,9 @@ TEST_P(FluidStep, HydrostaticBoxStaysNearlyAtRest)
   // And the fluid keeps its hydrostatic pressure, to 2% of rho0 g H.
   const test::Store h(solver.store(), parallel::Backend::cpu);
   const auto c = h.cview();
-  for (Index i = 0; i < solver.fluidCount(); ++i)
-    EXPECT_NEAR(c.p[i], s.rho0 * g * (H - c.position[i].y), 0.02 * s.rho0 * g * H) << "fluid particle " << i;
+  for (Index i = 0; i < h.size(); ++i)
+    if (c.kind[i] == particles::ParticleKind::fluid)
+      EXPECT_NEAR(c.p[i], s.rho0 * g * (H - c.position[i].y), 0.02 * s.rho0 * g * H) << "fluid particle " << i;
   EXPECT_EQ(solver.diagnostics().guardInterventions, 0);
 }
 
@@ -151,8 +152,8 @@ TEST_P(FluidStep, CavityRunsStablyAndTheLidDrivesTheFlow)
   const auto c = h.cview();
   double top = 0, bottom = 0;
   int nTop = 0, nBottom = 0;
-  for (Index i = 0; i < solver.fluidCount(); ++i) {
-    if (std::abs(c.position[i].x - 0.5) > 0.05)
+  for (Index i = 0; i < h.size(); ++i) {
+    if (c.kind[i] != particles::ParticleKind::fluid || std::abs(c.position[i].x - 0.5) > 0.05)
       continue;
     if (c.position[i].y > 0.95)
       top += c.velocity[i].x, ++nTop;

@@ -24,3 +24,8 @@ gcsph_add_test(sphFluidStepAllocationTest
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/FluidStepAllocationTest.cpp ${CMAKE_CURRENT_LIST_DIR}/../common/HostAllocationCounter.cpp
   DEPENDS gcsph::sph gcsph::particles gcsph::geometry gcsph::parallel gcsph::core)
 target_link_libraries(sphFluidStepAllocationTest PRIVATE ${CMAKE_DL_LIBS})
+# The neighbour list kept over steps with a skin (a kernel source: it counts the list's
+# neighbours on the back-end).
+gcsph_add_test(sphNeighbourListSkinTest
+  KERNEL_SOURCES ${CMAKE_CURRENT_LIST_DIR}/NeighbourListSkinTest.cpp
+  DEPENDS gcsph::sph gcsph::particles gcsph::geometry gcsph::parallel gcsph::core)

@@ -85,7 +85,8 @@ SolveControl readSolveControl(const CaseDictionaries& d)
   const core::Dictionary& s = d.sphSchemes;
   s.checkKeys({"kernel", "support", "gradientCorrection", "laplacianCorrection", "massCorrection", "shifting",
                "courantFactor", "expectedMaxSpeed", "minEigenRatioB", "minPivotRatioBhat", "wallViscousTerm",
-               "velocityDerivatives", "neighbourCellsPerSupport", "neighbourList", "specialisedKernels"});
+               "velocityDerivatives", "neighbourCellsPerSupport", "neighbourList", "neighbourListSkin",
+               "specialisedKernels"});
   s.getEnumOrDefault("kernel", {"quintic"}, "quintic");
   c.fluid.support = s.getOrDefault<double>("support", 3.0);
   positive(s, "support", c.fluid.support);
@@ -132,6 +133,15 @@ SolveControl readSolveControl(const CaseDictionaries& d)
     if (layout != "auto")
       c.fluid.neighbourListLayout = layout == "rows" ? sph::NeighbourListLayout::rows : sph::NeighbourListLayout::slices;
   }
+  // The neighbour list's skin in delta0 (sph/FluidSolverSettings.hpp): kept over the steps
+  // until a particle has moved half of it; speed only (the same pairs within R).
+  c.fluid.neighbourListSkin = s.getOrDefault<double>("neighbourListSkin", 0.0);
+  if (!(c.fluid.neighbourListSkin >= 0 && c.fluid.neighbourListSkin <= 1))
+    throw core::FatalIOError(s.findEntry("neighbourListSkin")->where,
+                             "neighbourListSkin must be 0 to 1 (in delta0: the stored neighbour list holds the pairs "
+                             "within R + skin and is rebuilt once a particle has moved half the skin; 0, the default, "
+                             "rebuilds it every step)",
+                             "neighbourListSkin");
   c.fluid.specialisedKernels = s.getOrDefault<bool>("specialisedKernels", true);
   const double courant = s.getOrDefault<double>("courantFactor", 0.1);
   c.fluid.correction.minEigenRatioB = s.getOrDefault<double>("minEigenRatioB", 1e-3);

@@ -24,7 +24,9 @@
 //   shifting { beta (0.01) }; courantFactor (0.1); expectedMaxSpeed [m/s] (required with
 //   deltaT auto); minEigenRatioB (1e-3), minPivotRatioBhat (1e-5): correction fallbacks
 //   velocityDerivatives, neighbourCellsPerSupport, neighbourList (auto | rows | slices),
-//   specialisedKernels: speed choices, the same result (sph/FluidSolverSettings.hpp)
+//   specialisedKernels: speed choices, the same result (sph/FluidSolverSettings.hpp);
+//   neighbourListSkin (0, in delta0; 0 to 1): the list kept over steps, the same result to
+//   round-off
 // constant/transportProperties: rho0, nu, cs (required), gamma (7)
 // constant/g (optional): g (x y z) [m/s^2] (required in the file), applyToFluid (no): the
 //   body force on the fluid of (13) and (25) is g only with applyToFluid yes

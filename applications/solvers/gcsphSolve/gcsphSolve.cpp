@@ -76,7 +76,6 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <numeric>
 #include <optional>
 #include <sstream>
 #include <vector>
@@ -98,11 +97,16 @@ extern "C" void requestStop(int)
 
 template <class Real> using Store = particles::ParticleStore<Real>;
 
-// Particles [begin, end) of a host store (with its body frame, if it has one).
-template <class Real> Store<Real> slice(const Store<Real>& all, Index begin, Index end)
+// The fluid (fluid = true) or the boundary particles of a host store, in its order (with
+// its body frame, if it has one): the clouds of a time folder (FluidSolver.hpp says why
+// this order makes a restart continue bit for bit).
+template <class Real> Store<Real> particlesOfKind(const Store<Real>& all, bool fluid)
 {
-  std::vector<Index> indices(static_cast<std::size_t>(end - begin));
-  std::iota(indices.begin(), indices.end(), begin);
+  std::vector<Index> indices;
+  const auto kind = all.cview().kind;
+  for (Index i = 0; i < all.size(); ++i)
+    if ((kind[i] == particles::ParticleKind::fluid) == fluid)
+      indices.push_back(i);
   return particles::selectParticles(all, indices);
 }
 
@@ -147,7 +151,11 @@ public:
               std::to_string(fluid().fluidCount()) + " fluid); kernels " +
               (fluid().nonPeriodicPath() ? "specialised (no periodic axis: no minimum image)" : "general") +
               ", neighbour list in " +
-              (fluid().neighbourListLayout() == sph::NeighbourListLayout::slices ? "slices" : "rows"));
+              (fluid().neighbourListLayout() == sph::NeighbourListLayout::slices ? "slices" : "rows") +
+              (control_.fluid.neighbourListSkin > 0
+                   ? ", kept until a particle has moved half its skin of " + num(control_.fluid.neighbourListSkin) +
+                         " delta0"
+                   : std::string(", built every step")));
     solve::WriteSchedule schedule(control_, start_.value, nSteps);
     const auto wallStart = std::chrono::steady_clock::now();
     auto lastReport = wallStart;
@@ -277,6 +285,9 @@ private:
   // total; what is left of the wall time is writes, progress output and host work.
   void reportProfile(long long steps, std::chrono::steady_clock::duration wall)
   {
+    if (control_.fluid.neighbourListSkin > 0)
+      log_.info("Neighbour list built " + std::to_string(fluid().neighbourListBuilds()) + " times in " +
+                std::to_string(steps) + " steps");
     if (!control_.fluid.profile || steps <= 0)
       return;
     const auto stages = profile();
@@ -327,7 +338,11 @@ private:
     const std::string name = core::timeName(t, control_.timePrecision);
     finishWrites();  // the previous write is done with the mirror before it takes this state
     mirror_->capture(fluid().store());
-    const Index nf = fluid().fluidCount();
+    // The next step sorts and builds its list as a run restarted from this time does.
+    if (coupled_)
+      coupled_->renewNeighbours();
+    else
+      fluidOnly_->renewNeighbours();
     auto writer = std::make_shared<core::TimeFolderWriter>(caseDir_, name);
     std::vector<solids::BodyRecord> bodies;
     std::vector<io::ContactLogRow> contacts;
@@ -357,13 +372,13 @@ private:
          << d.boundaryFallbacks << ' ' << d.guardInterventions << '\n';
     // The rest touches only the mirror, the host copies, the files and the series writers
     // (which only jobs use after the start): safe on the write thread, one job at a time.
-    core::BackgroundTask::Job job = [this, nf, writer, name, rows = std::move(rows), contacts = std::move(contacts),
+    core::BackgroundTask::Job job = [this, writer, name, rows = std::move(rows), contacts = std::move(contacts),
                                      diagRow = diag.str(), line] {
       try {
         const Store<Real>& host = mirror_->host();
-        particles::writeCloud(writer->path(), "fluid", slice(host, 0, nf), particles::CloudLayout::fluid,
+        particles::writeCloud(writer->path(), "fluid", particlesOfKind(host, true), particles::CloudLayout::fluid,
                               control_.writeFormat, name);
-        particles::writeCloud(writer->path(), "boundary", slice(host, nf, host.size()),
+        particles::writeCloud(writer->path(), "boundary", particlesOfKind(host, false),
                               particles::CloudLayout::boundary, control_.writeFormat, name);
         writer->commit();
       } catch (const std::exception& e) {
