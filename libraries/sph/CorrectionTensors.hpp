@@ -115,14 +115,31 @@ inline CorrectionFallbacks countFallbacks(const parallel::Exec& exec, parallel::
 }
 }  // namespace detail
 
+// The pass alone: B, Bhat and the fallback flags, not counted (countCorrectionFallbacks
+// counts them when asked: the solver does at its diagnostics, so that a stage has no host
+// round trip for them).
+template <class Real, SphKernel K, class NV>
+void runCorrectionTensors(const parallel::Exec& exec, const K& kernel, const NV& nv, parallel::Span<const Real> volumes,
+                          ParticleRange range, const CorrectionOutput<Real>& out, const CorrectionSettings& settings = {})
+{
+  detail::checkCorrectionSizes(volumes.size(), out.b.size(), out.bhat.size(), out.fallbackFlags.size(), range);
+  runPairPass(exec, nv, range, detail::correctionEvaluator<Real>(kernel, volumes, out, settings));
+}
+
+// The fallbacks that flags (a correction pass's) record over `range`.
+inline CorrectionFallbacks countCorrectionFallbacks(const parallel::Exec& exec, parallel::Span<const std::int32_t> flags,
+                                                    ParticleRange range, parallel::Workspace& ws)
+{
+  return detail::countFallbacks(exec, flags, range, ws);
+}
+
 template <class Real, SphKernel K, class NV>
 CorrectionFallbacks computeCorrectionTensors(const parallel::Exec& exec, const K& kernel, const NV& nv,
                                              parallel::Span<const Real> volumes, ParticleRange range,
                                              const CorrectionOutput<Real>& out, parallel::Workspace& ws,
                                              const CorrectionSettings& settings = {})
 {
-  detail::checkCorrectionSizes(volumes.size(), out.b.size(), out.bhat.size(), out.fallbackFlags.size(), range);
-  runPairPass(exec, nv, range, detail::correctionEvaluator<Real>(kernel, volumes, out, settings));
+  runCorrectionTensors<Real>(exec, kernel, nv, volumes, range, out, settings);
   return detail::countFallbacks(exec, out.fallbackFlags, range, ws);
 }
 

@@ -80,8 +80,22 @@ template <class Real, SphKernel K> struct CorrectionVelocityEvaluator {
   }
 };
 
-// computeCorrectionTensors (same arguments, outputs and fallback counts) plus grad^c u and
-// lap^c u of the range.
+// runCorrectionTensors (same arguments and outputs, the flags not counted) plus grad^c u
+// and lap^c u of the range.
+template <class Real, SphKernel K, class NV>
+void runCorrectionWithVelocity(const parallel::Exec& exec, const K& kernel, const NV& nv,
+                               parallel::Span<const Real> volumes, ParticleRange range,
+                               const CorrectionOutput<Real>& out, parallel::Span<const Vec3<Real>> u,
+                               const VelocityDerivativesOutput<Real>& velocity, const CorrectionSettings& settings = {})
+{
+  detail::checkCorrectionSizes(volumes.size(), out.b.size(), out.bhat.size(), out.fallbackFlags.size(), range);
+  // The correction's own evaluator, settings and all (laplacianCorrection no: Bhat = I).
+  runPairPass(exec, nv, range,
+              CorrectionVelocityEvaluator<Real, K>{detail::correctionEvaluator<Real>(kernel, volumes, out, settings), u,
+                                                   velocity});
+}
+
+// The same, the fallbacks counted (computeCorrectionTensors's counterpart).
 template <class Real, SphKernel K, class NV>
 CorrectionFallbacks computeCorrectionWithVelocity(const parallel::Exec& exec, const K& kernel, const NV& nv,
                                                   parallel::Span<const Real> volumes, ParticleRange range,
@@ -89,11 +103,7 @@ CorrectionFallbacks computeCorrectionWithVelocity(const parallel::Exec& exec, co
                                                   const VelocityDerivativesOutput<Real>& velocity,
                                                   parallel::Workspace& ws, const CorrectionSettings& settings = {})
 {
-  detail::checkCorrectionSizes(volumes.size(), out.b.size(), out.bhat.size(), out.fallbackFlags.size(), range);
-  // The correction's own evaluator, settings and all (laplacianCorrection no: Bhat = I).
-  runPairPass(exec, nv, range,
-              CorrectionVelocityEvaluator<Real, K>{detail::correctionEvaluator<Real>(kernel, volumes, out, settings), u,
-                                                   velocity});
+  runCorrectionWithVelocity<Real>(exec, kernel, nv, volumes, range, out, u, velocity, settings);
   return detail::countFallbacks(exec, out.fallbackFlags, range, ws);
 }
 

@@ -137,6 +137,18 @@ template <class Real> struct BoundaryCavitation {
   }
 };
 
+// What the stability check reduces, in one pass (one host round trip per step): the
+// Severity of a fluid particle, the BoundaryCavitation flag of a boundary one; above 1
+// means stop.
+template <class Real> struct StabilityMeasure {
+  Severity<Real> fluid;
+  BoundaryCavitation<Real> boundary;
+  GCSPH_HD double operator()(Index i) const
+  {
+    return fluid.kind[i] == ParticleKind::fluid ? fluid(i) : boundary(i);
+  }
+};
+
 template <class T>
 void copyArray(const parallel::Exec& exec, parallel::DeviceArray<T>& dst, const parallel::DeviceArray<T>& src)
 {
@@ -196,8 +208,10 @@ FluidSolver<Real>::FluidSolver(const parallel::Exec& exec, const FluidSolverSett
   gradU_ = Array<Mat3<Real>>(exec_.backend, n);
   b_ = Array<SymTensor3<Real>>(exec_.backend, n);
   bhat_ = Array<SymTensor3<Real>>(exec_.backend, n);
-  for (auto* a : {&flags_, &boundaryFellBack_, &intervened_})
+  for (auto* a : {&flags_, &boundaryFellBack_, &intervened_}) {
     *a = Array<std::int32_t>(exec_.backend, n);
+    a->zero();  // no fallbacks to report before the first evaluation
+  }
   permutation_ = Array<Index>(exec_.backend, n);
   keys_ = Array<std::uint32_t>(exec_.backend, n);
   const auto kinds = store_.kind().toHost();
@@ -240,12 +254,11 @@ template <class Real> template <class NV> void FluidSolver<Real>::evaluateRatesO
   const OperatorFields<Real> fields{volume_.cview(), b_.cview(), bhat_.cview()};
   if (settings_.velocityInCorrectionPass) {
     timer_.mark("correction B, Bhat (10)-(11) + grad u, lap u");
-    fallbacks_ = computeCorrectionWithVelocity<Real>(exec_, kernel_, nv, volume_.cview(), all, correction, c.velocity,
-                                                     velocity, search_.workspace(), settings_.correction);
+    runCorrectionWithVelocity<Real>(exec_, kernel_, nv, volume_.cview(), all, correction, c.velocity, velocity,
+                                    settings_.correction);
   } else {
     timer_.mark("correction B, Bhat (10)-(11)");
-    fallbacks_ = computeCorrectionTensors<Real>(exec_, kernel_, nv, volume_.cview(), all, correction,
-                                                search_.workspace(), settings_.correction);
+    runCorrectionTensors<Real>(exec_, kernel_, nv, volume_.cview(), all, correction, settings_.correction);
     timer_.mark("grad u + lap u (12), (13)");
     velocityDerivatives<Real>(exec_, kernel_, nv, fields, c.velocity, all, velocity);
   }
@@ -266,7 +279,6 @@ template <class Real> template <class NV> void FluidSolver<Real>::evaluateRatesO
   timer_.mark("boundary apply, count");
   parallel::parallelFor(exec_, n,
                         ApplyBoundaryValues<Real>{c.kind, pNew_.cview(), uNew_.cview(), eos_, v.p, v.rho, v.velocity});
-  boundaryFallbacks_ = parallel::reduceSum<Index>(exec_, n, CountInt{boundaryFellBack_.cview()}, ws_);
 
   // grad^c p, a = grad^c p / rho and L1 of (14) in one pass; then L2 of (14), which needs a
   // of every neighbour, and d rho / dt (ContinuityRate.hpp).
@@ -423,9 +435,19 @@ template <class Real> std::optional<FluidSolverInstability> FluidSolver<Real>::c
   // checked: it follows their pressure.)
   const Index n = store_.size();
   const double pMin = static_cast<double>(eos_.tensileLimit());
-  if (n > nFluid_ && parallel::reduceMax<double>(exec_, n, BoundaryCavitation<Real>{c.kind, c.p, pMin}, ws_) > 1.0) {
-    const Store host(store_, parallel::Backend::cpu);
-    const auto h = host.cview();
+  const Severity<Real> sev{c.kind, c.rho, c.p, c.velocity, c.position, 1.0 / settings_.rho0,
+                           1.0 / settings_.densityLimit, 1.0 / settings_.cs};
+  const BoundaryCavitation<Real> cavitation{c.kind, c.p, pMin};
+  if (!(parallel::reduceMax<double>(exec_, n, StabilityMeasure<Real>{sev, cavitation}, ws_) > 1.0))
+    return std::nullopt;
+  // Find the cause on the host (rare: the run is about to stop).
+  const Store host(store_, parallel::Backend::cpu);
+  const auto h = host.cview();
+  const BoundaryCavitation<Real> hostCavitation{h.kind, h.p, pMin};
+  bool cavitating = false;
+  for (Index i = 0; i < n && !cavitating; ++i)
+    cavitating = hostCavitation(i) > 1.0;
+  if (cavitating) {
     Index wi = -1;
     for (Index i = 0; i < n; ++i)
       if (h.kind[i] != ParticleKind::fluid && (wi < 0 || static_cast<double>(h.p[i]) < static_cast<double>(h.p[wi])))
@@ -440,14 +462,6 @@ template <class Real> std::optional<FluidSolverInstability> FluidSolver<Real>::c
     r.z = static_cast<double>(h.position[wi].z);
     return r;
   }
-  const Severity<Real> sev{c.kind, c.rho, c.p, c.velocity, c.position, 1.0 / settings_.rho0,
-                           1.0 / settings_.densityLimit, 1.0 / settings_.cs};
-  const double worst = nFluid_ > 0 ? parallel::reduceMax<double>(exec_, n, sev, ws_) : 0.0;
-  if (worst <= 1.0)
-    return std::nullopt;
-  // Find the worst particle on the host (rare: the run is about to stop).
-  const Store host(store_, parallel::Backend::cpu);
-  const auto h = host.cview();
   const Severity<Real> hs{h.kind, h.rho, h.p, h.velocity, h.position, sev.invRho0, sev.invLimit, sev.invCs};
   Index wi = 0;
   double wv = -1;
@@ -495,9 +509,12 @@ template <class Real> FluidSolverDiagnostics FluidSolver<Real>::diagnostics()
   d.maxDensityRatio =
       nFluid_ > 0 ? parallel::reduceMax<double>(exec_, n, DensityRatio<Real>{c.kind, c.rho, 1.0 / settings_.rho0, -inf}, ws_)
                   : 1.0;
-  d.fallbacksB = fallbacks_.b;
-  d.fallbacksBhat = fallbacks_.bhat;
-  d.boundaryFallbacks = boundaryFallbacks_;
+  // The fallbacks of the last evaluation of F, counted from its flags now (not at every
+  // stage: no host round trip there).
+  const CorrectionFallbacks f = countCorrectionFallbacks(exec_, flags_.cview(), ParticleRange::all(n), ws_);
+  d.fallbacksB = f.b;
+  d.fallbacksBhat = f.bhat;
+  d.boundaryFallbacks = parallel::reduceSum<Index>(exec_, n, CountInt{boundaryFellBack_.cview()}, ws_);
   d.guardInterventions = guardInterventions_;
   return d;
 }

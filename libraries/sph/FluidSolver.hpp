@@ -161,8 +161,6 @@ private:
   Array<Mat3<Real>> gradU_;
   Array<SymTensor3<Real>> b_, bhat_;
   Array<std::int32_t> flags_, boundaryFellBack_, intervened_;
-  CorrectionFallbacks fallbacks_{};
-  Index boundaryFallbacks_ = 0;
   long long guardInterventions_ = 0;
   parallel::StageTimer timer_;
 };

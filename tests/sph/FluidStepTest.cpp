@@ -130,6 +130,33 @@ TEST_P(FluidStep, HydrostaticBoxStaysNearlyAtRest)
   EXPECT_EQ(solver.diagnostics().guardInterventions, 0);
 }
 
+TEST_P(FluidStep, DiagnosticsCountTheFallbacksOfTheLastEvaluation)
+{
+  // Thresholds no B or Bhat can meet (lambda_min > 2 x the mean eigenvalue): every
+  // particle's correction falls back, and the boundary values' fluid-side B too. The
+  // solver counts the flags when the diagnostics ask (not at every stage).
+  const double delta0 = 0.1;
+  const geometry::BoxDomain d = cavity({0.6, 0.6, 0.6});
+  sph::FluidSolverSettings s = cavitySettings(d, delta0);
+  const test::Store start = test::boxStore(d, delta0, 1000);
+  sph::FluidSolver<double> fine(exec(), s, start);
+  s.correction.minEigenRatioB = 2;
+  s.correction.minPivotRatioBhat = 2;
+  sph::FluidSolver<double> all(exec(), s, start);
+  const auto before = all.diagnostics();
+  EXPECT_EQ(before.fallbacksB + before.fallbacksBhat + before.boundaryFallbacks, 0) << "nothing evaluated yet";
+  fine.step();
+  all.step();
+  const auto f = fine.diagnostics(), a = all.diagnostics();
+  EXPECT_EQ(f.fallbacksB, 0);
+  EXPECT_EQ(f.fallbacksBhat, 0);
+  EXPECT_EQ(f.boundaryFallbacks, 0);
+  EXPECT_EQ(a.fallbacksB, all.store().size()) << "every particle's B fell back";
+  EXPECT_GT(a.fallbacksBhat, 0);
+  EXPECT_GT(a.boundaryFallbacks, 0);
+  EXPECT_LE(a.boundaryFallbacks, all.store().size() - all.fluidCount());
+}
+
 TEST_P(FluidStep, CavityRunsStablyAndTheLidDrivesTheFlow)
 {
   const double delta0 = 0.05;
