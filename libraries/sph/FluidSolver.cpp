@@ -416,8 +416,7 @@ template <class Real> void FluidSolver<Real>::guardBoxFaces()
   timer_.mark("guard");
   parallel::parallelFor(exec_, n,
                         FluidStepGuard<Real>{c.kind, box_, static_cast<Real>(settings_.delta0 / 4), v.position,
-                                             v.velocity, intervened_.view()});
-  guardInterventions_ += parallel::reduceSum<Index>(exec_, n, CountInt{intervened_.cview()}, ws_);
+                                             v.velocity, intervened_.view(), /*accumulate=*/true});
 }
 
 template <class Real> void FluidSolver<Real>::finishStep()
@@ -515,7 +514,9 @@ template <class Real> FluidSolverDiagnostics FluidSolver<Real>::diagnostics()
   d.fallbacksB = f.b;
   d.fallbacksBhat = f.bhat;
   d.boundaryFallbacks = parallel::reduceSum<Index>(exec_, n, CountInt{boundaryFellBack_.cview()}, ws_);
-  d.guardInterventions = guardInterventions_;
+  // Each slot of intervened_ adds up the interventions of whatever particle sat there (the
+  // array is not reordered with the store): their sum is the run's count.
+  d.guardInterventions = parallel::reduceSum<long long>(exec_, n, CountInt{intervened_.cview()}, ws_);
   return d;
 }
 

@@ -161,7 +161,6 @@ private:
   Array<Mat3<Real>> gradU_;
   Array<SymTensor3<Real>> b_, bhat_;
   Array<std::int32_t> flags_, boundaryFellBack_, intervened_;
-  long long guardInterventions_ = 0;
   parallel::StageTimer timer_;
 };
 

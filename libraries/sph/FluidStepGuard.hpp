@@ -14,8 +14,9 @@
 // that got within ~delta0/10 of the wall blew up in a single step. The fluid lattice starts
 // delta0/2 from the walls; the guard acts at half that distance.
 //
-// Each intervention is flagged (intervened[i] = number of faces that acted) so that the
-// caller counts them and reports them; they are never silent. On periodic axes the
+// Each intervention is flagged (intervened[i] = number of faces that acted; with accumulate,
+// added to what intervened[i] holds: the solver's running count, summed only when its
+// diagnostics ask) so that the caller counts them and reports them; they are never silent. On periodic axes the
 // position is wrapped into the box instead (PeriodicBox::wrap), which is no intervention.
 #include "parallel/Macros.hpp"
 #include "parallel/Span.hpp"
@@ -34,6 +35,7 @@ template <class Real> struct FluidStepGuard {
   parallel::Span<Vec3<Real>> position;
   parallel::Span<Vec3<Real>> velocity;
   parallel::Span<std::int32_t> intervened;
+  bool accumulate = false;
 
   GCSPH_HD void operator()(Index i) const
   {
@@ -61,7 +63,7 @@ template <class Real> struct FluidStepGuard {
       position[i] = x;
       velocity[i] = u;
     }
-    intervened[i] = count;
+    intervened[i] = accumulate ? intervened[i] + count : count;
   }
 };
 

@@ -157,6 +157,30 @@ TEST_P(FluidStep, DiagnosticsCountTheFallbacksOfTheLastEvaluation)
   EXPECT_LE(a.boundaryFallbacks, all.store().size() - all.fluidCount());
 }
 
+TEST_P(FluidStep, DiagnosticsCountEveryGuardInterventionSinceTheStart)
+{
+  // One fluid particle put inside the guard's clearance (delta0/4) of the x = 0 wall, moving
+  // into it: the guard acts on it in the first step, and the count is the run's total.
+  const double delta0 = 0.1;
+  const geometry::BoxDomain d = cavity({0.6, 0.6, 0.6});
+  test::Store start = test::boxStore(d, delta0, 1000);
+  auto v = start.view();
+  Index nearest = -1;
+  for (Index i = 0; i < start.size(); ++i)
+    if (v.kind[i] == particles::ParticleKind::fluid && (nearest < 0 || v.position[i].x < v.position[nearest].x))
+      nearest = i;
+  v.position[nearest].x = 0.2 * delta0;
+  v.velocity[nearest] = Vec3d{-0.01, 0, 0};
+  sph::FluidSolver<double> solver(exec(), cavitySettings(d, delta0), start);
+  EXPECT_EQ(solver.diagnostics().guardInterventions, 0);
+  solver.step();
+  const long long first = solver.diagnostics().guardInterventions;
+  EXPECT_GE(first, 1) << "the guard put the particle back";
+  for (int k = 0; k < 3; ++k)
+    solver.step();
+  EXPECT_GE(solver.diagnostics().guardInterventions, first) << "a running count";
+}
+
 TEST_P(FluidStep, CavityRunsStablyAndTheLidDrivesTheFlow)
 {
   const double delta0 = 0.05;
