@@ -104,16 +104,18 @@ CorrectionTensorsEvaluator<Real, K> correctionEvaluator(const K& kernel, paralle
                                              settings.laplacianCorrection};
 }
 
-// The fallbacks the pass flagged over `range`.
-inline CorrectionFallbacks countFallbacks(const parallel::Exec& exec, parallel::Span<const std::int32_t> flags,
-                                          ParticleRange range, parallel::Workspace& ws)
+}  // namespace detail
+
+// The fallbacks that a correction pass's flags record over `range`.
+inline CorrectionFallbacks countCorrectionFallbacks(const parallel::Exec& exec, parallel::Span<const std::int32_t> flags,
+                                                    ParticleRange range, parallel::Workspace& ws)
 {
   CorrectionFallbacks counts;
-  counts.b = parallel::reduceSum<Index>(exec, range.size(), CountFlag{flags, range.begin, fallbackFlagB}, ws);
-  counts.bhat = parallel::reduceSum<Index>(exec, range.size(), CountFlag{flags, range.begin, fallbackFlagBhat}, ws);
+  counts.b = parallel::reduceSum<Index>(exec, range.size(), detail::CountFlag{flags, range.begin, fallbackFlagB}, ws);
+  counts.bhat =
+      parallel::reduceSum<Index>(exec, range.size(), detail::CountFlag{flags, range.begin, fallbackFlagBhat}, ws);
   return counts;
 }
-}  // namespace detail
 
 // The pass alone: B, Bhat and the fallback flags, not counted (countCorrectionFallbacks
 // counts them when asked: the solver does at its diagnostics, so that a stage has no host
@@ -126,13 +128,6 @@ void runCorrectionTensors(const parallel::Exec& exec, const K& kernel, const NV&
   runPairPass(exec, nv, range, detail::correctionEvaluator<Real>(kernel, volumes, out, settings));
 }
 
-// The fallbacks that flags (a correction pass's) record over `range`.
-inline CorrectionFallbacks countCorrectionFallbacks(const parallel::Exec& exec, parallel::Span<const std::int32_t> flags,
-                                                    ParticleRange range, parallel::Workspace& ws)
-{
-  return detail::countFallbacks(exec, flags, range, ws);
-}
-
 template <class Real, SphKernel K, class NV>
 CorrectionFallbacks computeCorrectionTensors(const parallel::Exec& exec, const K& kernel, const NV& nv,
                                              parallel::Span<const Real> volumes, ParticleRange range,
@@ -140,7 +135,7 @@ CorrectionFallbacks computeCorrectionTensors(const parallel::Exec& exec, const K
                                              const CorrectionSettings& settings = {})
 {
   runCorrectionTensors<Real>(exec, kernel, nv, volumes, range, out, settings);
-  return detail::countFallbacks(exec, out.fallbackFlags, range, ws);
+  return countCorrectionFallbacks(exec, out.fallbackFlags, range, ws);
 }
 
 }  // namespace gcsph::sph

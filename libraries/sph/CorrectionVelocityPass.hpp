@@ -104,7 +104,7 @@ CorrectionFallbacks computeCorrectionWithVelocity(const parallel::Exec& exec, co
                                                   parallel::Workspace& ws, const CorrectionSettings& settings = {})
 {
   runCorrectionWithVelocity<Real>(exec, kernel, nv, volumes, range, out, u, velocity, settings);
-  return detail::countFallbacks(exec, out.fallbackFlags, range, ws);
+  return countCorrectionFallbacks(exec, out.fallbackFlags, range, ws);
 }
 
 } // namespace gcsph::sph

@@ -12,7 +12,8 @@
 //
 // The list is exact for the positions it was built from (CsrNeighbourList::build): no
 // r2 < R^2 test is needed there, the build applied it to these same positions with the same
-// arithmetic (cutoff2 = +inf, the default, repeats none). A list built with a skin (for
+// arithmetic (cutoff2 = +inf, the default: the test below passes every finite r^2). A list
+// built with a skin (for
 // R + s, FluidSolverSettings::neighbourListSkin) stays valid while particles move up to s/2;
 // its view then has cutoff2 = R^2 and skips the pairs beyond R at the current positions.
 //

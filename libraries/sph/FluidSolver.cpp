@@ -442,15 +442,14 @@ template <class Real> std::optional<FluidSolverInstability> FluidSolver<Real>::c
   // Find the cause on the host (rare: the run is about to stop).
   const Store host(store_, parallel::Backend::cpu);
   const auto h = host.cview();
-  const BoundaryCavitation<Real> hostCavitation{h.kind, h.p, pMin};
-  bool cavitating = false;
-  for (Index i = 0; i < n && !cavitating; ++i)
-    cavitating = hostCavitation(i) > 1.0;
-  if (cavitating) {
-    Index wi = -1;
-    for (Index i = 0; i < n; ++i)
-      if (h.kind[i] != ParticleKind::fluid && (wi < 0 || static_cast<double>(h.p[i]) < static_cast<double>(h.p[wi])))
-        wi = i;
+  // The boundary particle of lowest pressure (NaN aside): it cavitates if any does.
+  Index lowest = -1;
+  for (Index i = 0; i < n; ++i)
+    if (h.kind[i] != ParticleKind::fluid && !std::isnan(static_cast<double>(h.p[i])) &&
+        (lowest < 0 || h.p[i] < h.p[lowest]))
+      lowest = i;
+  if (lowest >= 0 && BoundaryCavitation<Real>{h.kind, h.p, pMin}(lowest) > 1.0) {
+    const Index wi = lowest;
     FluidSolverInstability r;
     r.reason = "cavitation";
     r.kind = "boundary";

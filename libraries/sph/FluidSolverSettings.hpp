@@ -48,7 +48,7 @@ struct FluidSolverSettings {
   // particle has moved s delta0 / 2 since the build (a Verlet list): every pair within R is
   // still in it, the passes skip the pairs beyond R. The same neighbours, summed in the
   // order of the last sort: without shifting the run agrees with s = 0 to round-off (not bit
-  // for bit); with it, to ~1e-6 of the velocity in the tests: shifting (17), a sum cut
+  // for bit); with it, to 3.3e-6 m/s (max |u| 1 m/s) in the test: shifting (17), a sum cut
   // hard at R, runs after the position update and sees the pairs within R there, where a
   // list of every step holds those of the step's start (tests/sph/NeighbourListSkinTest.cpp).
   double neighbourListSkin = 0;

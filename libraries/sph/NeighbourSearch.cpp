@@ -13,7 +13,13 @@ struct Displacement2 {
   PeriodicBox<Real> box;
   parallel::Span<const Vec3<Real>> now;
   parallel::Span<const Vec3<Real>> then;
-  GCSPH_HD Real operator()(Index i) const { return norm2(box.minimumImage(now[i] - then[i])); }
+  // +inf for a non-finite move: a max reduction keeps it (a NaN would be dropped by the
+  // comparisons of the fold, depending on where it falls).
+  GCSPH_HD Real operator()(Index i) const
+  {
+    const Real d2 = norm2(box.minimumImage(now[i] - then[i]));
+    return d2 == d2 ? d2 : Real(INFINITY);
+  }
 };
 }  // namespace
 
@@ -40,24 +46,25 @@ parallel::Span<const Index> NeighbourSearch<Real>::sort(parallel::Span<const Vec
 }
 
 template <class Real>
+Real NeighbourSearch<Real>::maxMove2(parallel::Span<const Vec3<Real>> sortedPositions)
+{
+  if (!sorted_ || sortedPositions.size() != atSort_.size()) return Real(INFINITY);
+  if (sortedPositions.size() == 0) return Real(0);
+  return parallel::reduceMax<Real>(exec_, sortedPositions.size(),
+                                   Displacement2<Real>{grid().box, sortedPositions, atSort_.cview()}, ws_);
+}
+
+template <class Real>
 bool NeighbourSearch<Real>::needsResort(parallel::Span<const Vec3<Real>> sortedPositions)
 {
-  if (!sorted_ || sortedPositions.size() != atSort_.size()) return true;
-  if (sortedPositions.size() == 0) return false;
-  const Real maxMove2 = parallel::reduceMax<Real>(
-      exec_, sortedPositions.size(), Displacement2<Real>{grid().box, sortedPositions, atSort_.cview()}, ws_);
   const Real half = Real(0.5) * grid().skin();
-  return !(maxMove2 <= half * half);  // NaN moves ask for a sort (which reports them)
+  return !(maxMove2(sortedPositions) <= half * half);  // a NaN moves infinitely: a sort reports it
 }
 
 template <class Real>
 Real NeighbourSearch<Real>::maxDisplacementSinceSort(parallel::Span<const Vec3<Real>> sortedPositions)
 {
-  if (!sorted_ || sortedPositions.size() != atSort_.size()) return Real(INFINITY);
-  if (sortedPositions.size() == 0) return Real(0);
-  const Real maxMove2 = parallel::reduceMax<Real>(
-      exec_, sortedPositions.size(), Displacement2<Real>{grid().box, sortedPositions, atSort_.cview()}, ws_);
-  return maxMove2 == maxMove2 ? std::sqrt(maxMove2) : Real(INFINITY);  // NaN: +inf (a sort reports it)
+  return std::sqrt(maxMove2(sortedPositions));
 }
 
 template <class Real>

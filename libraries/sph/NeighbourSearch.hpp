@@ -73,6 +73,10 @@ public:
   parallel::Workspace& workspace() { return ws_; }
 
 private:
+  // The largest squared motion since the last sort (minimum image); +inf for a non-finite
+  // position, when no sort was made or when the count changed. One reduction for the two queries above.
+  Real maxMove2(parallel::Span<const Vec3<Real>> sortedPositions);
+
   parallel::Exec exec_;
   parallel::Workspace ws_;
   CellList<Real> cells_;

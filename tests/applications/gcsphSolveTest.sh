@@ -193,19 +193,20 @@ setKey "$work/cells4/system/sphSchemes" neighbourCellsPerSupport 4
 check "neighbourCellsPerSupport 4 is an error naming the key and the file" $?
 
 # sphSchemes neighbourListSkin: the list kept over the steps (logged, with how often it was
-# built); the kinetic energy as the list of every step's to 1e-3 (not to round-off: shifting
-# (17), a sum with a hard cut at R, sees the pairs within R at the moved positions, the list
-# of every step those of the step's start; tests/sph/NeighbourListSkinTest.cpp: without
-# shifting the same to round-off); split at a write, the run equals one run byte for byte (the write
-# renews the list as the restart builds it); out of 0..1 an error naming the key.
+# built); the kinetic energy as the list of every step's to 5e-4 (measured 1.4e-4; not to
+# round-off: shifting (17), a sum with a hard cut at R, sees the pairs within R at the
+# moved positions, the list of every step those of the step's start;
+# tests/sph/NeighbourListSkinTest.cpp: without shifting the same to round-off); split at a
+# write, the run equals one run byte for byte (the write renews the list as the restart
+# builds it); out of 0..1 an error naming the key.
 runWith skin system/sphSchemes neighbourListSkin 0.05; check "neighbourListSkin 0.05 runs" $?
 grep -q "kept until a particle has moved half its skin of 0.05 delta0" "$work/skin/log" &&
     builds=$(grep -oE "Neighbour list built [0-9]+ times in 20 steps" "$work/skin/log" | grep -oE "built [0-9]+" | grep -oE "[0-9]+") &&
     [ "$builds" -ge 2 ] && [ "$builds" -lt 20 ] && grep -q "built every step" "$work/one/log"
 check "neighbourListSkin: logged, the list built ${builds:-?} times in 20 steps (at least the start and the write)" $?
-awk -v a="$(ke "$work/one")" -v b="$(ke "$work/skin")" 'BEGIN {d = a - b; if (d < 0) d = -d; exit !(a > 0 && d <= 1e-3 * a)}'
+awk -v a="$(ke "$work/one")" -v b="$(ke "$work/skin")" 'BEGIN {d = a - b; if (d < 0) d = -d; exit !(a > 0 && d <= 5e-4 * a)}'
 rc=$?
-check "neighbourListSkin: kinetic energy at 0.01 as the list of every step's to 1e-3 ($(ke "$work/one") / $(ke "$work/skin"))" $rc
+check "neighbourListSkin: kinetic energy at 0.01 as the list of every step's to 5e-4 ($(ke "$work/one") / $(ke "$work/skin"))" $rc
 newCase "$work/skinSplit"
 setKey "$work/skinSplit/system/sphSchemes" neighbourListSkin 0.05
 setKey "$work/skinSplit/system/controlDict" endTime 0.005

@@ -8,7 +8,6 @@
 #include "FluidStepTestSupport.hpp"
 #include "common/HostAllocationCounter.hpp"
 #include "sph/FluidSolver.hpp"
-#include "sph/TimeStepControl.hpp"
 
 #include <gtest/gtest.h>
 
@@ -31,20 +30,12 @@ TEST_P(FluidStepAllocation, AWarmStepAllocatesNothing)
 {
   const Scene sc = GetParam();
   const double delta0 = 0.1;
-  geometry::BoxDomain d = test::boxDomain({0, 0, 0}, {0.6, 0.6, 0.6}, geometry::FaceCondition::noSlip);
-  d.faces[3].type = geometry::FaceCondition::movingWall;  // yMax: the lid
-  d.faces[3].wallVelocity = Vec3d{1, 0, 0};
-  d.faces[4].type = d.faces[5].type = sc.periodicZ ? geometry::FaceCondition::periodic : geometry::FaceCondition::symmetry;
-  sph::FluidSolverSettings s = test::solverSettings(d, delta0);
-  s.rho0 = 1000;
-  s.nu = 0.01;
-  s.cs = 10;
+  const geometry::BoxDomain d = test::cavity({0.6, 0.6, 0.6}, sc.periodicZ);
+  sph::FluidSolverSettings s = test::cavitySettings(d, delta0);
   s.beta = sc.beta;
-  s.Gamma = 10;
   s.specialisedKernels = sc.specialised;
   s.neighbourListLayout = sc.layout;
   s.neighbourListSkin = sc.skin;
-  s.dt = sph::timeStep({delta0, s.cs, s.nu, 0.1, 1.0});
   sph::FluidSolver<double> solver(parallel::Exec::cpu(), s, test::boxStore(d, delta0, 1000));
   ASSERT_EQ(solver.nonPeriodicPath(), sc.specialised && !sc.periodicZ);
   ASSERT_EQ(solver.neighbourListLayout(), sc.layout);
@@ -61,8 +52,9 @@ TEST_P(FluidStepAllocation, AWarmStepAllocatesNothing)
       allocating += " step " + std::to_string(k) + ": " + std::to_string(n);
   }
   EXPECT_EQ(allocating, "") << "warm steps that allocated";
-  if (sc.skin > 0)  // the kept list's steps and its rebuilds both ran
+  if (sc.skin > 0) {  // the kept list's steps and its rebuilds both ran
     EXPECT_GT(solver.neighbourListBuilds(), builds) << "no rebuild in the warm steps";
+  }
   ASSERT_FALSE(solver.checkStability().has_value());
   // The counter sees the solver's arrays: building another solver allocates.
   const long beforeBuild = test::hostAllocations();

@@ -38,28 +38,6 @@ double maxFluidSpeed(const test::Store& s)
   return m;
 }
 
-geometry::BoxDomain cavity(Vec3d upper)
-{
-  geometry::BoxDomain d = test::boxDomain({0, 0, 0}, upper, geometry::FaceCondition::noSlip);
-  d.faces[3].type = geometry::FaceCondition::movingWall; // yMax: the lid
-  d.faces[3].wallVelocity = Vec3d{1, 0, 0};
-  d.faces[4].type = d.faces[5].type = geometry::FaceCondition::symmetry;
-  return d;
-}
-
-sph::FluidSolverSettings cavitySettings(const geometry::BoxDomain& d, double delta0)
-{
-  sph::FluidSolverSettings s = test::solverSettings(d, delta0);
-  s.rho0 = 1000;
-  s.nu = 0.01;
-  s.cs = 10;
-  s.beta = 0.01;
-  // Gamma 10, not the tutorial's 1: at this coarse resolution the lid-corner singularity
-  // drives |rho/rho0 - 1| past 0.1 by step ~95 with Gamma = 1 (see the solver's report).
-  s.Gamma = 10;
-  s.dt = sph::timeStep({delta0, s.cs, s.nu, 0.1, 1.0});
-  return s;
-}
 
 // Two runs' particles equal bit for bit (positions, velocities, densities, pressures), and
 // the lid set the fluid moving.
@@ -125,8 +103,9 @@ TEST_P(FluidStep, HydrostaticBoxStaysNearlyAtRest)
   const test::Store h(solver.store(), parallel::Backend::cpu);
   const auto c = h.cview();
   for (Index i = 0; i < h.size(); ++i)
-    if (c.kind[i] == particles::ParticleKind::fluid)
+    if (c.kind[i] == particles::ParticleKind::fluid) {
       EXPECT_NEAR(c.p[i], s.rho0 * g * (H - c.position[i].y), 0.02 * s.rho0 * g * H) << "fluid particle " << i;
+    }
   EXPECT_EQ(solver.diagnostics().guardInterventions, 0);
 }
 
@@ -136,8 +115,8 @@ TEST_P(FluidStep, DiagnosticsCountTheFallbacksOfTheLastEvaluation)
   // particle's correction falls back, and the boundary values' fluid-side B too. The
   // solver counts the flags when the diagnostics ask (not at every stage).
   const double delta0 = 0.1;
-  const geometry::BoxDomain d = cavity({0.6, 0.6, 0.6});
-  sph::FluidSolverSettings s = cavitySettings(d, delta0);
+  const geometry::BoxDomain d = test::cavity({0.6, 0.6, 0.6});
+  sph::FluidSolverSettings s = test::cavitySettings(d, delta0);
   const test::Store start = test::boxStore(d, delta0, 1000);
   sph::FluidSolver<double> fine(exec(), s, start);
   s.correction.minEigenRatioB = 2;
@@ -162,7 +141,7 @@ TEST_P(FluidStep, DiagnosticsCountEveryGuardInterventionSinceTheStart)
   // One fluid particle put inside the guard's clearance (delta0/4) of the x = 0 wall, moving
   // into it: the guard acts on it in the first step, and the count is the run's total.
   const double delta0 = 0.1;
-  const geometry::BoxDomain d = cavity({0.6, 0.6, 0.6});
+  const geometry::BoxDomain d = test::cavity({0.6, 0.6, 0.6});
   test::Store start = test::boxStore(d, delta0, 1000);
   auto v = start.view();
   Index nearest = -1;
@@ -171,7 +150,7 @@ TEST_P(FluidStep, DiagnosticsCountEveryGuardInterventionSinceTheStart)
       nearest = i;
   v.position[nearest].x = 0.2 * delta0;
   v.velocity[nearest] = Vec3d{-0.01, 0, 0};
-  sph::FluidSolver<double> solver(exec(), cavitySettings(d, delta0), start);
+  sph::FluidSolver<double> solver(exec(), test::cavitySettings(d, delta0), start);
   EXPECT_EQ(solver.diagnostics().guardInterventions, 0);
   solver.step();
   const long long first = solver.diagnostics().guardInterventions;
@@ -184,8 +163,8 @@ TEST_P(FluidStep, DiagnosticsCountEveryGuardInterventionSinceTheStart)
 TEST_P(FluidStep, CavityRunsStablyAndTheLidDrivesTheFlow)
 {
   const double delta0 = 0.05;
-  const geometry::BoxDomain d = cavity({1, 1, 0.1});
-  sph::FluidSolver<double> solver(exec(), cavitySettings(d, delta0), test::boxStore(d, delta0, 1000));
+  const geometry::BoxDomain d = test::cavity({1, 1, 0.1});
+  sph::FluidSolver<double> solver(exec(), test::cavitySettings(d, delta0), test::boxStore(d, delta0, 1000));
   ASSERT_EQ(solver.fluidCount(), 800);
   for (int k = 0; k < 200; ++k) {
     solver.step();
@@ -220,8 +199,8 @@ TEST_P(FluidStep, CavityRunsStablyAndTheLidDrivesTheFlow)
 TEST_P(FluidStep, SplitRunEqualsOneRunBitwise)
 {
   const double delta0 = 0.1;
-  const geometry::BoxDomain d = cavity({0.6, 0.6, 0.6});
-  const sph::FluidSolverSettings s = cavitySettings(d, delta0);
+  const geometry::BoxDomain d = test::cavity({0.6, 0.6, 0.6});
+  const sph::FluidSolverSettings s = test::cavitySettings(d, delta0);
   const test::Store start = test::boxStore(d, delta0, 1000);
   sph::FluidSolver<double> one(exec(), s, start);
   for (int k = 0; k < 20; ++k)
@@ -242,8 +221,8 @@ TEST_P(FluidStep, VelocityDerivativesInTheCorrectionPassGiveTheSameRun)
   // correction pass (FluidSolverSettings.hpp) are the same operators summed in another
   // order: 20 steps of the cavity agree to round-off (double), and the run moved.
   const double delta0 = 0.1;
-  const geometry::BoxDomain d = cavity({0.6, 0.6, 0.6});
-  sph::FluidSolverSettings s = cavitySettings(d, delta0);
+  const geometry::BoxDomain d = test::cavity({0.6, 0.6, 0.6});
+  sph::FluidSolverSettings s = test::cavitySettings(d, delta0);
   const test::Store start = test::boxStore(d, delta0, 1000);
   sph::FluidSolver<double> own(exec(), s, start);
   s.velocityInCorrectionPass = true;
@@ -276,8 +255,8 @@ TEST_P(FluidStep, SpecialisedKernelsGiveTheGeneralPathsRunBitwise)
 {
   const parallel::Exec exec = this->exec();
   const double delta0 = 0.1;
-  const geometry::BoxDomain d = cavity({0.6, 0.6, 0.6});
-  sph::FluidSolverSettings s = cavitySettings(d, delta0);
+  const geometry::BoxDomain d = test::cavity({0.6, 0.6, 0.6});
+  sph::FluidSolverSettings s = test::cavitySettings(d, delta0);
   const test::Store start = test::boxStore(d, delta0, 1000);
   sph::FluidSolver<double> specialised(exec, s, start);
   s.specialisedKernels = false;
@@ -290,9 +269,8 @@ TEST_P(FluidStep, SpecialisedKernelsGiveTheGeneralPathsRunBitwise)
   }
   expectSameStateBitwise(specialised.store(), general.store());
 
-  geometry::BoxDomain periodic = d;
-  periodic.faces[4].type = periodic.faces[5].type = geometry::FaceCondition::periodic;
-  sph::FluidSolverSettings ps = cavitySettings(periodic, delta0);
+  const geometry::BoxDomain periodic = test::cavity({0.6, 0.6, 0.6}, /*periodicZ=*/true);
+  sph::FluidSolverSettings ps = test::cavitySettings(periodic, delta0);
   const test::Store pstart = test::boxStore(periodic, delta0, 1000);
   EXPECT_FALSE(sph::FluidSolver<double>(exec, ps, pstart).nonPeriodicPath()) << "a periodic axis needs the minimum image";
 }
@@ -303,10 +281,8 @@ TEST_P(FluidStep, TheNeighbourListsLayoutsGiveTheSameRunBitwise)
   const double delta0 = 0.1;
   for (const bool periodicZ : {false, true}) {
     SCOPED_TRACE(periodicZ ? "periodic z" : "symmetry z");
-    geometry::BoxDomain d = cavity({0.6, 0.6, 0.6});
-    if (periodicZ)
-      d.faces[4].type = d.faces[5].type = geometry::FaceCondition::periodic;
-    sph::FluidSolverSettings s = cavitySettings(d, delta0);
+    const geometry::BoxDomain d = test::cavity({0.6, 0.6, 0.6}, periodicZ);
+    sph::FluidSolverSettings s = test::cavitySettings(d, delta0);
     const test::Store start = test::boxStore(d, delta0, 1000);
     s.neighbourListLayout = sph::NeighbourListLayout::slices;
     sph::FluidSolver<double> slices(exec, s, start);

@@ -14,6 +14,7 @@
 #include "sph/NeighbourSearch.hpp"
 #include "sph/OperatorFields.hpp"
 #include "sph/QuinticKernel.hpp"
+#include "sph/TimeStepControl.hpp"
 
 #include <memory>
 #include <vector>
@@ -79,6 +80,32 @@ inline sph::FluidSolverSettings solverSettings(const geometry::BoxDomain& domain
   s.upper = domain.max;
   for (int a = 0; a < 3; ++a)
     s.periodic[static_cast<std::size_t>(a)] = domain.periodic(a);
+  return s;
+}
+
+// The lid-driven test cavity of the solver tests: no-slip walls, the lid at y = max moving
+// at 1 m/s along x, symmetry z faces (periodicZ: periodic).
+inline geometry::BoxDomain cavity(Vec3d upper, bool periodicZ = false)
+{
+  geometry::BoxDomain d = boxDomain({0, 0, 0}, upper, geometry::FaceCondition::noSlip);
+  d.faces[3].type = geometry::FaceCondition::movingWall; // yMax: the lid
+  d.faces[3].wallVelocity = Vec3d{1, 0, 0};
+  d.faces[4].type = d.faces[5].type = periodicZ ? geometry::FaceCondition::periodic : geometry::FaceCondition::symmetry;
+  return d;
+}
+
+// Its fluid: rho0 1000, nu 0.01, cs 10, shifting beta 0.01, dt from (24) with courant 0.1.
+inline sph::FluidSolverSettings cavitySettings(const geometry::BoxDomain& d, double delta0)
+{
+  sph::FluidSolverSettings s = solverSettings(d, delta0);
+  s.rho0 = 1000;
+  s.nu = 0.01;
+  s.cs = 10;
+  s.beta = 0.01;
+  // Gamma 10, not the tutorial's 1: at this coarse resolution the lid-corner singularity
+  // drives |rho/rho0 - 1| past 0.1 by step ~95 with Gamma = 1 (see the solver's report).
+  s.Gamma = 10;
+  s.dt = sph::timeStep({delta0, s.cs, s.nu, 0.1, 1.0});
   return s;
 }
 

@@ -10,7 +10,6 @@
 #include "parallel/Macros.hpp"
 #include "parallel/ParallelFor.hpp"
 #include "sph/FluidSolver.hpp"
-#include "sph/TimeStepControl.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -29,18 +28,11 @@ protected:
   parallel::Exec exec() const { return parallel::Exec{GetParam()}; }
 };
 
-// The cavity of FluidStepTest (lid at y = 0.6 moving at 1 m/s, symmetry z faces), coarse.
+// The solver tests' cavity (FluidStepTestSupport.hpp), coarse, with a list skin.
 sph::FluidSolverSettings cavity(geometry::BoxDomain& d, double delta0, double skin)
 {
-  d = test::boxDomain({0, 0, 0}, {0.6, 0.6, 0.6}, geometry::FaceCondition::noSlip);
-  d.faces[3].type = geometry::FaceCondition::movingWall;
-  d.faces[3].wallVelocity = Vec3d{1, 0, 0};
-  d.faces[4].type = d.faces[5].type = geometry::FaceCondition::symmetry;
-  sph::FluidSolverSettings s = test::solverSettings(d, delta0);
-  s.nu = 0.01;
-  s.beta = 0.01;
-  s.Gamma = 10;
-  s.dt = sph::timeStep({delta0, s.cs, s.nu, 0.1, 1.0});
+  d = test::cavity({0.6, 0.6, 0.6});
+  sph::FluidSolverSettings s = test::cavitySettings(d, delta0);
   s.neighbourListSkin = skin;
   return s;
 }
@@ -65,8 +57,8 @@ struct CountNeighbours {
 
 // Checks the solver's list of this step against brute force at the current positions:
 // the pairs nearer than R (1 - 1e-6) all there, none beyond R (1 + 1e-6) (a margin for
-// the rounding of r^2 on either side, FMA on the device). Returns the particles checked.
-Index expectExactNeighbours(const parallel::Exec& exec, const sph::FluidSolver<double>& solver, double R, int step)
+// the rounding of r^2 on either side, FMA on the device).
+void expectExactNeighbours(const parallel::Exec& exec, const sph::FluidSolver<double>& solver, double R, int step)
 {
   const Index n = solver.store().size();
   parallel::DeviceArray<Index> total(exec.backend, n), near(exec.backend, n);
@@ -93,7 +85,6 @@ Index expectExactNeighbours(const parallel::Exec& exec, const sph::FluidSolver<d
       ++bad;
     }
   }
-  return n;
 }
 
 // One step through the phases, the list checked after it is built (or kept).
@@ -188,7 +179,7 @@ TEST_P(NeighbourListSkin, TheRunAgreesWithAListBuiltEveryStep)
     if (beta == 0)
       expectSameRun(a.store(), b.store(), 1e-12, 1e-12, 1e-8);  // the same sums in another order
     else
-      expectSameRun(a.store(), b.store(), 1e-4 * delta0, 1e-4, 1e-2);
+      expectSameRun(a.store(), b.store(), 1e-4 * delta0, 1e-5, 1e-2);  // measured 1.7e-6 m, 3.3e-6 m/s, 5.7e-3 Pa
   }
 }
 

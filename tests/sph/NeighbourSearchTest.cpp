@@ -52,8 +52,10 @@ void skinKeepsPairsExact(Backend backend, int reach)
   for (auto& p : start) p.z = 0.1 + 0.4 * (p.z / 0.6);
   DeviceArray<Vec3<Real>> x(backend, test::castPositions<Real>(start));
   EXPECT_TRUE(search.needsResort(x.cview())) << "never sorted";
+  EXPECT_EQ(search.maxDisplacementSinceSort(x.cview()), std::numeric_limits<Real>::infinity());
   auto sorted = test::sortAndReorder(search, x);
   EXPECT_FALSE(search.needsResort(sorted.cview())) << "nothing moved";
+  EXPECT_EQ(search.maxDisplacementSinceSort(sorted.cview()), Real(0));
 
   // Three steps, each moving every particle by skin/8: 3/8 of the skin in total < 1/2.
   auto host = sorted.toHost();
@@ -76,10 +78,15 @@ void skinKeepsPairsExact(Backend backend, int reach)
   far[1234] = box.wrap(reference[1234] + Vec3<Real>{skin * Real(0.51), 0, 0});
   DeviceArray<Vec3<Real>> farD(backend, far);
   EXPECT_TRUE(search.needsResort(farD.cview()));
-  // A NaN asks for a sort too (which then reports it).
-  far[7].x = std::numeric_limits<Real>::quiet_NaN();
-  DeviceArray<Vec3<Real>> nanD(backend, far);
-  EXPECT_TRUE(search.needsResort(nanD.cview()));
+  // A NaN asks for a sort too (which then reports it), wherever it falls in the reduction
+  // and with nothing else moved far.
+  for (const std::size_t at : {std::size_t(0), std::size_t(7), reference.size() - 1}) {
+    auto nan = reference;
+    nan[at].x = std::numeric_limits<Real>::quiet_NaN();
+    DeviceArray<Vec3<Real>> nanD(backend, nan);
+    EXPECT_TRUE(search.needsResort(nanD.cview())) << "NaN at particle " << at;
+    EXPECT_EQ(search.maxDisplacementSinceSort(nanD.cview()), std::numeric_limits<Real>::infinity());
+  }
   // A different particle count too.
   DeviceArray<Vec3<Real>> fewer(backend, std::vector<Vec3<Real>>(reference.begin(), reference.begin() + 10));
   EXPECT_TRUE(search.needsResort(fewer.cview()));

@@ -26,7 +26,7 @@
 //   velocityDerivatives, neighbourCellsPerSupport, neighbourList (auto | rows | slices),
 //   specialisedKernels: speed choices, the same result (sph/FluidSolverSettings.hpp);
 //   neighbourListSkin (0, in delta0; 0 to 1): the list kept over steps, the same result to
-//   round-off
+//   round-off without shifting (with it, shifting sees the pairs at the moved positions)
 // constant/transportProperties: rho0, nu, cs (required), gamma (7)
 // constant/g (optional): g (x y z) [m/s^2] (required in the file), applyToFluid (no): the
 //   body force on the fluid of (13) and (25) is g only with applyToFluid yes
