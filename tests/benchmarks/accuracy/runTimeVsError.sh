@@ -25,8 +25,9 @@
 #   -delta0 "LIST"   spacings (default "0.05 0.025 0.0166666666666667 0.0125 0.01"; each must
 #                    divide 1 m: 1/60, not 0.0167)
 #   -settings LIST   comma-separated knob settings (default all of: base support2.4
-#                    laplacianOff massOff double courant0.2 courant0.3), or NAME:KEY=VALUE/...
-#                    for another one (e.g. beta0.01:shifting/beta=0.01)
+#                    laplacianOff massOff gamma2 double courant0.2 courant0.3), or NAME:KEY=VALUE[+KEY=VALUE...]
+#                    for another one (e.g. beta0.01:shifting/beta=0.01, or
+#                    gam2cs20:massCorrection/Gamma=2+cs=20; a KEY is a path, / between levels)
 #   -endTime T       physical end time [s] (default 15: steady from ~12 s at delta0 = 0.02,
 #                    tutorials/cavity/README.md)
 #   -writes N        writes per run (default 10: diagnostics rows for the steadiness check;
@@ -44,7 +45,9 @@
 #
 # Knob settings (each a change from the tutorial's support 3, laplacianCorrection yes,
 # massCorrection Gamma 1, float, courantFactor 0.1): support2.4 (R = 2.4 delta0),
-# laplacianOff (Bhat = I, sph/CorrectionSettings.hpp), massOff (Gamma 0), double,
+# laplacianOff (Bhat = I, sph/CorrectionSettings.hpp), massOff (Gamma 0), gamma2 (Gamma 2:
+# the base stops at delta0 = 0.05 in the upstream lid corner, Gamma 2 holds it,
+# tests/stability/RESULTS.md 2026-12-17), double,
 # courant0.2, courant0.3. The error of a run is the larger of the maximum deviations of u
 # on x = 0.5 and v on y = 0.5 from Ghia et al., over U_lid (gcsphCompareLines, wall ends
 # excluded); the mean deviations are in the table too.
@@ -53,9 +56,9 @@ here=$(cd "$(dirname "$0")" && pwd)
 source "$here/../../stability/stabilityFunctions.sh"
 
 declare -A knob=([base]="" [support2.4]="support=2.4" [laplacianOff]="laplacianCorrection=no"
-                 [massOff]="massCorrection/Gamma=0" [double]="precision=double"
+                 [massOff]="massCorrection/Gamma=0" [gamma2]="massCorrection/Gamma=2" [double]="precision=double"
                  [courant0.2]="courantFactor=0.2" [courant0.3]="courantFactor=0.3")
-allSettings="base support2.4 laplacianOff massOff double courant0.2 courant0.3"
+allSettings="base support2.4 laplacianOff massOff gamma2 double courant0.2 courant0.3"
 
 usage() { sed -n '2,50p' "$0"; exit "${1:-2}"; }
 
@@ -86,8 +89,8 @@ runPhase() {
     stabFindBin "$binDir" || exit 2
     local s
     for s in $settings; do
-        if [ "${s#*:}" != "$s" ]; then knob[${s%%:*}]=${s#*:}; knob[${s%%:*}]=${knob[${s%%:*}]//\// }
-        elif [ -z "${knob[$s]+x}" ]; then echo "runTimeVsError: unknown setting '$s' ($allSettings, or NAME:KEY=VALUE/...)" >&2; exit 2
+        if [ "${s#*:}" != "$s" ]; then knob[${s%%:*}]=${s#*:}; knob[${s%%:*}]=${knob[${s%%:*}]//+/ }
+        elif [ -z "${knob[$s]+x}" ]; then echo "runTimeVsError: unknown setting '$s' ($allSettings, or NAME:KEY=VALUE+KEY=VALUE...)" >&2; exit 2
         fi
     done
     mkdir -p "$out/runs"
