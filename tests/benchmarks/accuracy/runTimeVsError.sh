@@ -60,7 +60,7 @@ declare -A knob=([base]="" [support2.4]="support=2.4" [laplacianOff]="laplacianC
                  [courant0.2]="courantFactor=0.2" [courant0.3]="courantFactor=0.3")
 allSettings="base support2.4 laplacianOff massOff gamma2 double courant0.2 courant0.3"
 
-usage() { sed -n '2,50p' "$0"; exit "${1:-2}"; }
+usage() { sed -n '2,53p' "$0"; exit "${1:-2}"; }
 
 # ---------------------------------------------------------------------------- run phase
 runPhase() {
