@@ -416,7 +416,7 @@ template <class Real> void FluidSolver<Real>::guardBoxFaces()
   timer_.mark("guard");
   parallel::parallelFor(exec_, n,
                         FluidStepGuard<Real>{c.kind, box_, static_cast<Real>(settings_.delta0 / 4), v.position,
-                                             v.velocity, intervened_.view(), /*accumulate=*/true});
+                                             v.velocity, intervened_.view()});
 }
 
 template <class Real> void FluidSolver<Real>::finishStep()

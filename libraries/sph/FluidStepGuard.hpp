@@ -14,10 +14,11 @@
 // that got within ~delta0/10 of the wall blew up in a single step. The fluid lattice starts
 // delta0/2 from the walls; the guard acts at half that distance.
 //
-// Each intervention is flagged (intervened[i] = number of faces that acted; with accumulate,
-// added to what intervened[i] holds: the solver's running count, summed only when its
-// diagnostics ask) so that the caller counts them and reports them; they are never silent. On periodic axes the
-// position is wrapped into the box instead (PeriodicBox::wrap), which is no intervention.
+// Each intervention is counted: the number of faces that acted is added to intervened[i], a
+// running count per slot that the caller zeroes once and sums when it reports (the solver:
+// at its diagnostics, so that a step has no host round trip for it); they are never silent.
+// On periodic axes the position is wrapped into the box instead (PeriodicBox::wrap), which
+// is no intervention.
 #include "parallel/Macros.hpp"
 #include "parallel/Span.hpp"
 #include "parallel/Vec3.hpp"
@@ -34,8 +35,7 @@ template <class Real> struct FluidStepGuard {
   Real clearance;        // distance from the faces below which the guard acts
   parallel::Span<Vec3<Real>> position;
   parallel::Span<Vec3<Real>> velocity;
-  parallel::Span<std::int32_t> intervened;
-  bool accumulate = false;
+  parallel::Span<std::int32_t> intervened; // running count per slot, added to
 
   GCSPH_HD void operator()(Index i) const
   {
@@ -63,7 +63,7 @@ template <class Real> struct FluidStepGuard {
       position[i] = x;
       velocity[i] = u;
     }
-    intervened[i] = accumulate ? intervened[i] + count : count;
+    intervened[i] += count;
   }
 };
 

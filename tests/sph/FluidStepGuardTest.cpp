@@ -21,8 +21,9 @@ struct GuardCase {
   std::vector<Vec3d> x, u;
 };
 
-// Runs the guard over `c` in the unit box (periodic in z), clearance 0.025.
-std::vector<std::int32_t> runGuard(GuardCase& c)
+// Runs the guard over `c` in the unit box (periodic in z), clearance 0.025, on counts that
+// start at `start` (0: the counts of this call alone).
+std::vector<std::int32_t> runGuard(GuardCase& c, std::int32_t start = 0)
 {
   const Index n = static_cast<Index>(c.kind.size());
   parallel::DeviceArray<ParticleKind> kind(parallel::Backend::cpu, n);
@@ -32,6 +33,7 @@ std::vector<std::int32_t> runGuard(GuardCase& c)
     kind.view()[i] = c.kind[static_cast<std::size_t>(i)];
     x.view()[i] = c.x[static_cast<std::size_t>(i)];
     u.view()[i] = c.u[static_cast<std::size_t>(i)];
+    flag.view()[i] = start;
   }
   sph::PeriodicBox<double> box;
   box.lower = {0, 0, 0};
@@ -78,6 +80,17 @@ TEST(FluidStepGuard, PutsParticlesBackAtTheClearanceAndCountsThem)
   EXPECT_EQ(c.x[4], (Vec3d{0.5, 0.5, 0.5}));
   EXPECT_EQ(c.u[4], (Vec3d{-1, -1, -1}));
   EXPECT_EQ(c.x[5], (Vec3d{0.0, 0.5, 0.5})); // boundary particles are never moved
+}
+
+TEST(FluidStepGuard, AddsToTheRunningCounts)
+{
+  // The counts are running totals per slot (the solver sums them at its diagnostics): an
+  // intervention adds the faces that acted, no intervention adds nothing.
+  GuardCase c;
+  c.kind = {ParticleKind::fluid, ParticleKind::fluid, ParticleKind::fluid, ParticleKind::wall};
+  c.x = {{0.01, 0.5, 0.5}, {0.001, 0.999, 0.5}, {0.5, 0.5, 0.5}, {0.0, 0.5, 0.5}};
+  c.u = {{-1, 0, 0}, {-1, 1, 0}, {0, 0, 0}, {0, 0, 0}};
+  EXPECT_EQ(runGuard(c, 5), (std::vector<std::int32_t>{6, 7, 5, 5}));
 }
 
 TEST(FluidStepGuard, WrapsPeriodicAxesWithoutCounting)

@@ -102,8 +102,10 @@ inline sph::FluidSolverSettings cavitySettings(const geometry::BoxDomain& d, dou
   s.nu = 0.01;
   s.cs = 10;
   s.beta = 0.01;
-  // Gamma 10, not the tutorial's 1: at this coarse resolution the lid-corner singularity
-  // drives |rho/rho0 - 1| past 0.1 by step ~95 with Gamma = 1 (see the solver's report).
+  // Gamma 10, not the tutorial's 1: a margin for this coarse cavity, whose lid corners the
+  // mass correction (14) holds (tests/stability/RESULTS.md). With Gamma 1 the 200 steps of
+  // FluidStep.CavityRunsStablyAndTheLidDrivesTheFlow pass too (checked 2026-12-17); the
+  // tests' tolerances were set on runs with 10.
   s.Gamma = 10;
   s.dt = sph::timeStep({delta0, s.cs, s.nu, 0.1, 1.0});
   return s;
