@@ -103,6 +103,20 @@ template <class Real> struct DensityRatio {
     return kind[i] == ParticleKind::fluid ? static_cast<double>(rho[i]) * invRho0 : otherwise;
   }
 };
+// m_i or m_i / rho_i of a fluid particle (0 for the others): the fluid's mass and volume.
+template <class Real> struct FluidMassOrVolume {
+  parallel::Span<const ParticleKind> kind;
+  parallel::Span<const Real> mass;
+  parallel::Span<const Real> rho;
+  bool volume;
+  GCSPH_HD double operator()(Index i) const
+  {
+    if (kind[i] != ParticleKind::fluid)
+      return 0.0;
+    const double m = static_cast<double>(mass[i]);
+    return volume ? m / static_cast<double>(rho[i]) : m;
+  }
+};
 // max(|rho/rho0 - 1| / limit, |u| / cs), +inf for NaN anywhere in the particle's state;
 // 0 for a boundary particle.
 template <class Real> struct Severity {
@@ -507,6 +521,11 @@ template <class Real> FluidSolverDiagnostics FluidSolver<Real>::diagnostics()
   d.maxDensityRatio =
       nFluid_ > 0 ? parallel::reduceMax<double>(exec_, n, DensityRatio<Real>{c.kind, c.rho, 1.0 / settings_.rho0, -inf}, ws_)
                   : 1.0;
+  if (nFluid_ > 0) {
+    const double mass = parallel::reduceSum<double>(exec_, n, FluidMassOrVolume<Real>{c.kind, c.mass, c.rho, false}, ws_);
+    const double volume = parallel::reduceSum<double>(exec_, n, FluidMassOrVolume<Real>{c.kind, c.mass, c.rho, true}, ws_);
+    d.meanDensityRatio = mass / (settings_.rho0 * volume);
+  }
   // The fallbacks of the last evaluation of F, counted from its flags now (not at every
   // stage: no host round trip there).
   const CorrectionFallbacks f = countCorrectionFallbacks(exec_, flags_.cview(), ParticleRange::all(n), ws_);

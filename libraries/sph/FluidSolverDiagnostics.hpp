@@ -11,6 +11,10 @@ struct FluidSolverDiagnostics {
   double maxSpeed = 0;              // max |u| over fluid [m/s]
   double minDensityRatio = 1;       // min rho / rho0 over fluid
   double maxDensityRatio = 1;       // max rho / rho0 over fluid
+  // The fluid's mean density over rho0, sum m / (rho0 sum m / rho): its volume at rest over
+  // its volume now. In a closed box it stays 1 only if the discrete continuity keeps the
+  // volumes' sum (it does not exactly: tests/stability/RESULTS.md, the cavity's drift).
+  double meanDensityRatio = 1;
   Index fallbacksB = 0;             // B fallbacks of the last correction pass (10)
   Index fallbacksBhat = 0;          // Bhat fallbacks of the last correction pass (11)
   Index boundaryFallbacks = 0;      // boundary particles whose (25)/(27) denominator fell back, last stage

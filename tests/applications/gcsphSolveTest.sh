@@ -51,6 +51,11 @@ for f in positions U p rho mass kind n dS bodyId; do [ -f "$work/one/0.01/lagran
 dat="$work/one/postProcessing/diagnostics/0/diagnostics.dat"
 [ "$(grep -vc '^#' "$dat")" = "2" ]; check "diagnostics: one row per write" $?
 grep -q "^0.01 " "$dat"; check "diagnostics row of time 0.01" $?
+# The fluid's mean density (10th column, named in the header) of a lattice that starts at
+# rest at rho0: within 1e-3 of 1 after 20 steps, and in the log's write line too.
+awk '/^# time/ { ok = $11 == "meanRho/rho0" } !/^#/ { m = $10 - 1; if (m < 0) m = -m; if (!(NF == 10 && m < 1e-3)) ok = 0 } END { exit !ok }' "$dat"
+check "diagnostics: the fluid's mean rho/rho0, near 1" $?
+grep -qE "^Wrote time 0.01: .*\] \(mean [0-9.]+\), fallbacks" "$work/one/log"; check "mean rho/rho0 in the write line" $?
 grep -qE "maxDensityVariation +0.1 +\(default\)" "$work/one/log"; check "settings logged with defaults" $?
 grep -q "particle-steps/s" "$work/one/log" && grep -q "ETA" "$work/one/log"; check "progress lines" $?
 grep -q "guard interventions" "$work/one/log"; check "guard count per write" $?

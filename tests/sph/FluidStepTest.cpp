@@ -1,5 +1,6 @@
 // Whole steps of FluidSolver on every back-end (CUDA cases skip without a device):
-// a fluid at rest stays at rest; a hydrostatic box under a body force stays (nearly) at
+// a fluid at rest stays at rest; the diagnostics' mean density is the fluid's mass over its
+// volume; a hydrostatic box under a body force stays (nearly) at
 // rest; the cavity at delta0 = 0.05 (20 x 20 x 2) runs 200 steps stably and the lid
 // drives a flow of the right sign; a run split in two equals one run bit for bit; the
 // velocity derivatives inside the correction pass give the run of their own pass to
@@ -73,7 +74,29 @@ TEST_P(FluidStep, FluidAtRestStaysAtRest)
   EXPECT_EQ(diag.guardInterventions, 0);
   EXPECT_NEAR(diag.minDensityRatio, 1.0, 1e-12);
   EXPECT_NEAR(diag.maxDensityRatio, 1.0, 1e-12);
+  EXPECT_NEAR(diag.meanDensityRatio, 1.0, 1e-12);
   EXPECT_EQ(solver.fluidCount(), 216);
+}
+
+TEST_P(FluidStep, MeanDensityIsTheFluidsMassOverItsVolume)
+{
+  // Half the fluid at 0.9 rho0, half at 1.2 rho0, the walls at 3 rho0: the mean of the
+  // diagnostics is sum m / (rho0 sum m / rho) over the fluid alone, 1 / ((1/0.9 + 1/1.2) / 2)
+  // = 1.0286, not the arithmetic 1.05, and the walls' density does not enter.
+  const geometry::BoxDomain d = test::boxDomain({0, 0, 0}, {0.6, 0.6, 0.6}, geometry::FaceCondition::noSlip);
+  sph::FluidSolverSettings s = test::solverSettings(d, 0.1);
+  s.dt = sph::timeStep({0.1, s.cs, s.nu, 0.1, 1.0});
+  test::Store store = test::boxStore(d, 0.1, s.rho0);
+  auto v = store.view();
+  Index fluid = 0;
+  for (Index i = 0; i < store.size(); ++i)
+    v.rho[i] = v.kind[i] == particles::ParticleKind::fluid ? s.rho0 * (fluid++ % 2 == 0 ? 0.9 : 1.2) : 3 * s.rho0;
+  ASSERT_EQ(fluid % 2, 0);
+  sph::FluidSolver<double> solver(exec(), s, store);
+  const auto diag = solver.diagnostics();
+  EXPECT_NEAR(diag.meanDensityRatio, 2.0 / (1 / 0.9 + 1 / 1.2), 1e-12);
+  EXPECT_NEAR(diag.minDensityRatio, 0.9, 1e-12);
+  EXPECT_NEAR(diag.maxDensityRatio, 1.2, 1e-12);
 }
 
 TEST_P(FluidStep, HydrostaticBoxStaysNearlyAtRest)

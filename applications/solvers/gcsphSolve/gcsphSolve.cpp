@@ -129,7 +129,7 @@ public:
     std::ofstream out(diagnosticsFile_, std::ios::trunc);
     out << "# gcsphSolve diagnostics (NUMERICS.md, Diagnostics), one row per write\n"
            "# time kineticEnergy maxU minRho/rho0 maxRho/rho0 fallbacksB fallbacksBhat boundaryFallbacks "
-           "guardInterventions\n";
+           "guardInterventions meanRho/rho0\n";
     out.close();
     if (!out)
       throw core::Error("cannot write " + diagnosticsFile_.string());
@@ -361,7 +361,8 @@ private:
     const sph::FluidSolverDiagnostics d = diagnostics();
     const std::string line =
         "Wrote time " + name + ": kinetic energy " + num(d.kineticEnergy) + " J, max |u| " + num(d.maxSpeed) +
-        " m/s, rho/rho0 in [" + num(d.minDensityRatio, 8) + ", " + num(d.maxDensityRatio, 8) + "], fallbacks B " +
+        " m/s, rho/rho0 in [" + num(d.minDensityRatio, 8) + ", " + num(d.maxDensityRatio, 8) + "] (mean " +
+        num(d.meanDensityRatio, 8) + "), fallbacks B " +
         std::to_string(d.fallbacksB) + " Bhat " + std::to_string(d.fallbacksBhat) + " boundary " +
         std::to_string(d.boundaryFallbacks) + ", guard interventions " + std::to_string(d.guardInterventions) +
         (coupled_ ? " (at bodies " + std::to_string(coupled_->bodyGuardInterventions()) + ")" : std::string()) +
@@ -369,7 +370,7 @@ private:
     std::ostringstream diag;
     diag << name << ' ' << num(d.kineticEnergy, 10) << ' ' << num(d.maxSpeed, 10) << ' ' << num(d.minDensityRatio, 10)
          << ' ' << num(d.maxDensityRatio, 10) << ' ' << d.fallbacksB << ' ' << d.fallbacksBhat << ' '
-         << d.boundaryFallbacks << ' ' << d.guardInterventions << '\n';
+         << d.boundaryFallbacks << ' ' << d.guardInterventions << ' ' << num(d.meanDensityRatio, 10) << '\n';
     // The rest touches only the mirror, the host copies, the files and the series writers
     // (which only jobs use after the start): safe on the write thread, one job at a time.
     core::BackgroundTask::Job job = [this, writer, name, rows = std::move(rows), contacts = std::move(contacts),

@@ -36,6 +36,9 @@ grep -q "cavity-d0.1-base base" "$work/an/accuracy.dat" && grep -q "cavity-d0.1-
 rc=$?; check "accuracy.dat holds the two runs ($rows rows)" $rc
 grep -q "| cavity-d0.1-mix |" "$work/an/accuracy.md"
 check "accuracy.md tabulates them" $?
+# The last column: the run's last mean rho/rho0, a number near 1 (the cavity's drift).
+awk '$1 == "cavity-d0.1-base" { ok = NF == 19 && $19 > 0.95 && $19 < 1.05 } END { exit !ok }' "$work/an/accuracy.dat"
+rc=$?; check "accuracy.dat's mean rho/rho0 column ($(awk '$1 == "cavity-d0.1-base" { print $19 }' "$work/an/accuracy.dat"))" $rc
 
 "$script" run -bin "$bin" -delta0 0.1 -settings nosuch -out "$work/bad" -noPack > "$work/bad.log" 2>&1
 rc=$?

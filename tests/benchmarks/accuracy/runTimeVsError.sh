@@ -190,12 +190,12 @@ analysePhase() {
     {
         echo "# run time against error (tests/benchmarks/accuracy/runTimeVsError.sh), analysed $(date -u +%F)"
         echo "# deviations from Ghia et al. (1982) over U_lid (gcsphCompareLines, wall ends excluded) at the run's latest time"
-        echo "# name setting delta0 particles steps t endTime reached outcome wall particleSteps rate maxU maxV meanU meanV error keChange"
+        echo "# name setting delta0 particles steps t endTime reached outcome wall particleSteps rate maxU maxV meanU meanV error keChange meanRho"
     } > "$dat"
     for dir in "$work"/runs/*/; do
         dir=${dir%/}; name=$(basename "$dir"); rec=$dir/record
         [ -f "$rec" ] || continue
-        local t setting d0 particles steps wall rate reached keChange
+        local t setting d0 particles steps wall rate reached keChange meanRho
         t=$(stabLatestTime "$dir")
         setting=$(stabField "$rec" setting); d0=$(stabField "$rec" delta0); particles=$(stabField "$rec" particles)
         steps=$(stabField "$rec" stepsDone); wall=$(stabField "$rec" wallTotal); rate=$(stabField "$rec" rate)
@@ -207,6 +207,10 @@ analysePhase() {
                 if (n < 2) { print "-"; exit }
                 for (i = n; i > 1 && t[i] > 0.8 * t[n]; --i);
                 printf "%.3g\n", (k[n] - k[i]) / k[n] }')
+        # The last write's mean rho/rho0 (diagnostics.dat's 10th column: the closed cavity's
+        # density drift, tests/stability/RESULTS.md).
+        meanRho=$(cat "$dir"/postProcessing/diagnostics/*/diagnostics.dat 2>/dev/null | grep -v '^#' | sort -g |
+            awk 'NF >= 10 { m = $10 } END { print (m == "" ? "-" : m) }')
         lines=""
         if [ "$t" != none ] && [ "$t" != 0 ] &&
            "$stabBin/gcsphSample" -case "$dir" -noBanner -time "$t" > "$dir/log.gcsphSample" 2>&1 &&
@@ -220,7 +224,7 @@ analysePhase() {
         err=$(awk -v a="$mu" -v b="$mv" 'BEGIN { if (a == "-" || b == "-" || a == "" || b == "") print "-"; else printf "%.4g", (a + 0 > b + 0 ? a : b) }')
         echo "$name ${setting:--} ${d0:--} ${particles:--} ${steps:--} $t $(stabField "$rec" endTime) $reached $(stabField "$rec" outcome)" \
              "${wall:--} $(awk -v p="$particles" -v s="$steps" 'BEGIN { if (p == "" || p == "-") print "-"; else printf "%.4g", p * s }')" \
-             "${rate:--} ${mu:--} ${mv:--} ${au:--} ${av:--} $err ${keChange:--}" >> "$dat"
+             "${rate:--} ${mu:--} ${mv:--} ${au:--} ${av:--} $err ${keChange:--} ${meanRho:--}" >> "$dat"
     done
     summarise "$dat" "$out"
     plotRunTimeVsError "$dat" "$out/runTimeVsError.png"
@@ -231,11 +235,11 @@ analysePhase() {
 summarise() { # dat out
     local dat=$1 md=$2/accuracy.md
     {
-        echo "| run | setting | delta0 | particles | steps | t [s] | at endTime | wall [s] | particle-steps | particle-steps/s | max dev u | max dev v | mean dev u | mean dev v | KE change, last fifth |"
-        echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+        echo "| run | setting | delta0 | particles | steps | t [s] | at endTime | wall [s] | particle-steps | particle-steps/s | max dev u | max dev v | mean dev u | mean dev v | KE change, last fifth | mean rho/rho0 |"
+        echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
         awk 'function pct(x) { return x == "-" ? "-" : sprintf("%.2f %%", 100 * x) }
-             !/^#/ { printf "| %s | %s | %.4g | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
-                     $1, $2, $3, $4, $5, $6, $8, $10, $11, $12, pct($13), pct($14), pct($15), pct($16), $18 }' "$dat"
+             !/^#/ { printf "| %s | %s | %.4g | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
+                     $1, $2, $3, $4, $5, $6, $8, $10, $11, $12, pct($13), pct($14), pct($15), pct($16), $18, (NF >= 19 ? $19 : "-") }' "$dat"
         echo
         echo "Cheapest run reaching each level (error = the larger max deviation of u and v over U_lid; wall time on the run's"
         echo "device; runs that reached endTime only; the table's last column says how steady each was):"
