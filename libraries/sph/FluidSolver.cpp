@@ -259,20 +259,27 @@ template <class Real> template <class NV> void FluidSolver<Real>::evaluateRatesO
   const ParticleRange all = ParticleRange::all(n);
   auto v = store_.view();
   const auto c = store_.cview();
-  timer_.mark("volume");
-  parallel::parallelFor(exec_, n, VolumeKernel<Real>{c.mass, c.rho, volume_.view()});
-  // B, Bhat recomputed per stage: positions are those of the step, but V = m / rho changes.
-  // grad^c u and lap^c u in one pass after it, or inside it (FluidSolverSettings.hpp).
+  // B, Bhat recomputed per stage: positions are those of the step, but V = m / rho changes;
+  // or, with correctionsPerStep, at the step's first evaluation only, V with them
+  // (FluidSolverSettings.hpp). grad^c u and lap^c u in one pass after B's, or inside it.
+  const bool reuseCorrections = settings_.correctionsPerStep && correctionsOfThisStep_;
+  correctionsOfThisStep_ = true;
   const CorrectionOutput<Real> correction{b_.view(), bhat_.view(), flags_.view()};
   const VelocityDerivativesOutput<Real> velocity{gradU_.view(), lapU_.view()};
   const OperatorFields<Real> fields{volume_.cview(), b_.cview(), bhat_.cview()};
-  if (settings_.velocityInCorrectionPass) {
+  if (!reuseCorrections) {
+    timer_.mark("volume");
+    parallel::parallelFor(exec_, n, VolumeKernel<Real>{c.mass, c.rho, volume_.view()});
+  }
+  if (!reuseCorrections && settings_.velocityInCorrectionPass) {
     timer_.mark("correction B, Bhat (10)-(11) + grad u, lap u");
     runCorrectionWithVelocity<Real>(exec_, kernel_, nv, volume_.cview(), all, correction, c.velocity, velocity,
                                     settings_.correction);
   } else {
-    timer_.mark("correction B, Bhat (10)-(11)");
-    runCorrectionTensors<Real>(exec_, kernel_, nv, volume_.cview(), all, correction, settings_.correction);
+    if (!reuseCorrections) {
+      timer_.mark("correction B, Bhat (10)-(11)");
+      runCorrectionTensors<Real>(exec_, kernel_, nv, volume_.cview(), all, correction, settings_.correction);
+    }
     timer_.mark("grad u + lap u (12), (13)");
     velocityDerivatives<Real>(exec_, kernel_, nv, fields, c.velocity, all, velocity);
   }
@@ -357,6 +364,7 @@ template <class Real> void FluidSolver<Real>::buildNeighbours()
     listValid_ = true;
     ++listBuilds_;
   }
+  correctionsOfThisStep_ = false;  // the step's first evaluation of F builds B, Bhat and V
   timer_.mark("integration");
   copyArray(exec_, u0_, store_.velocity());
   copyArray(exec_, rho0_, store_.rho());

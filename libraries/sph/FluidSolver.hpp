@@ -21,7 +21,9 @@
 //
 // One evaluation of F (evaluateRates), at the state the store holds:
 //   V = m / rho for all; the correction pass B (10), Bhat (11), recomputed at EVERY stage
-//   because the volumes change with rho (positions do not); grad^c u (Mat3) and
+//   because the volumes change with rho (positions do not), or with correctionsPerStep
+//   (FluidSolverSettings.hpp) at the first evaluation after buildNeighbours() only, the
+//   later ones using its V, B and Bhat; grad^c u (Mat3) and
 //   lap^c u for all, in one pass (VelocityDerivatives.hpp) or inside the correction pass;
 //   boundary values from the current fluid values, in one pass (BoundaryValues.hpp):
 //   wall and solid-surface p by (25), symmetry p and u by (27), boundary rho from the
@@ -145,6 +147,7 @@ private:
   Real halfSkin_ = 0;        // the motion after which a list with a skin is rebuilt [m]
   bool listValid_ = false;   // the list (and the order) may be kept for the next step
   bool relist_ = true;       // this step sorted and builds its list
+  bool correctionsOfThisStep_ = false; // B, Bhat and V were built since buildNeighbours()
   long long listBuilds_ = 0;
   EquationOfState<Real> eos_;
   QuinticKernel<Real> kernel_;

@@ -35,6 +35,16 @@ struct FluidSolverSettings {
   // 68 accumulators instead of 41). The same to round-off; which is faster is measured on
   // each back-end (sphSchemes velocityDerivatives ownPass | correctionPass).
   bool velocityInCorrectionPass = false;
+  // B (10), Bhat (11) and the volumes V = m / rho they are built with, once per step (true:
+  // at the first evaluation of F after the step's list, the predictor-corrector's second
+  // stage reuses them) or at every stage (false, NUMERICS.md "Time integration" allows
+  // both; sphSchemes correctionTensors perStage | perStep). The positions do not change
+  // between the stages, only V does, by O(dt div u): perStep keeps every operator of a
+  // stage exact for linear fields (B and the sums share V) and saves one neighbour walk
+  // per step (two with velocityInCorrectionPass off: the second stage's grad u, lap u then
+  // run in their own pass); the stage-2 rates differ by O(dt), the order of the
+  // scheme's own time error (tests/benchmarks/RESULTS.md measures both).
+  bool correctionsPerStep = false;
   // Cells of the neighbour search per support radius (CellGrid::reach: 1, 2 or 3; sphSchemes
   // neighbourCellsPerSupport): a speed choice, the neighbours found are the same.
   int neighbourCellsPerSupport = defaultCellsPerSupport;

@@ -168,6 +168,26 @@ awk -v a="$(ke "$work/one")" -v b="$(ke "$work/velCorr")" 'BEGIN {d = a - b; if 
 rc=$?  # before the description's $(...) resets $?
 check "velocityDerivatives correctionPass: kinetic energy at 0.01 as ownPass's to 1e-8 ($(ke "$work/one") / $(ke "$work/velCorr"))" $rc
 
+# sphSchemes correctionTensors: B, Bhat and V at every stage (default) or once per step: a
+# choice of speed that changes the run by far less than its time error (tests/sph
+# FluidStepTest): the kinetic energy at 0.01 as perStage's to 1e-4; the profile shows one
+# correction pass per step; an unknown value is an error listing the choices.
+newCase "$work/perStep"
+setKey "$work/perStep/system/sphSchemes" correctionTensors perStep
+"$solve" -case "$work/perStep" -profile > "$work/perStep/log" 2>&1; check "correctionTensors perStep runs" $?
+grep -qE "correctionTensors +perStep" "$work/perStep/log" && grep -qE "correctionTensors +perStage" "$work/one/log"
+check "correctionTensors logged" $?
+awk -v a="$(ke "$work/one")" -v b="$(ke "$work/perStep")" 'BEGIN {d = a - b; if (d < 0) d = -d; exit !(a > 0 && d <= 1e-4 * a && d > 0)}'
+rc=$?
+check "correctionTensors perStep: kinetic energy at 0.01 as perStage's to 1e-4, not the same ($(ke "$work/one") / $(ke "$work/perStep"))" $rc
+awk '$1 == "correction" && $2 == "B," { n = $NF } END { exit !(n == 20) }' "$work/perStep/log"
+check "correctionTensors perStep: one correction pass per step (20 in 20 steps)" $?
+newCase "$work/perBad"
+setKey "$work/perBad/system/sphSchemes" correctionTensors perSecond
+"$solve" -case "$work/perBad" > "$work/perBad/log" 2>&1; rc=$?
+[ $rc -ne 0 ] && grep -q "correctionTensors" "$work/perBad/log" && grep -q "perStep" "$work/perBad/log"
+check "unknown correctionTensors is an error listing the choices" $?
+
 # sphSchemes specialisedKernels (default yes): these cases have no periodic axis, so they
 # take the kernels without the minimum image; "no" takes the general ones, and the two runs
 # write the same diagnostics. neighbourCellsPerSupport 1 gives the run of the default 2 to

@@ -270,6 +270,75 @@ TEST_P(FluidStep, VelocityDerivativesInTheCorrectionPassGiveTheSameRun)
   EXPECT_GT(maxFluidSpeed(a), 0.02) << "the lid must have set the fluid moving";
 }
 
+// B, Bhat and V once per step (FluidSolverSettings::correctionsPerStep) against at every
+// stage: the second stage reuses the first's, so a step runs one correction pass instead of
+// two (the profile's counts), and the run differs from the per-stage run by less than the
+// per-stage run's own time-step error (the same run with dt / 2 to the same time), yet
+// differs (the path is not the per-stage one): by less than a hundredth of it.
+TEST_P(FluidStep, CorrectionsOncePerStepChangeTheRunByLessThanTheTimeStepError)
+{
+  const double delta0 = 0.1;
+  const geometry::BoxDomain d = test::cavity({0.6, 0.6, 0.6});
+  sph::FluidSolverSettings s = test::cavitySettings(d, delta0);
+  s.profile = true;
+  const test::Store start = test::boxStore(d, delta0, 1000);
+  const int steps = 40;
+  sph::FluidSolver<double> perStage(exec(), s, start);
+  sph::FluidSolverSettings half = s;
+  half.dt = s.dt / 2;
+  sph::FluidSolver<double> finer(exec(), half, start);
+  s.correctionsPerStep = true;
+  sph::FluidSolver<double> perStep(exec(), s, start);
+  for (int k = 0; k < steps; ++k) {
+    perStage.step();
+    perStep.step();
+    finer.step();
+    finer.step();
+  }
+  const auto count = [](sph::FluidSolver<double>& solver, const std::string& name) {
+    long long c = 0;
+    for (const auto& stage : solver.profile())
+      if (stage.name == name)
+        c += stage.count;
+    return c;
+  };
+  EXPECT_EQ(count(perStage, "correction B, Bhat (10)-(11)"), 2 * steps);
+  EXPECT_EQ(count(perStep, "correction B, Bhat (10)-(11)"), steps);
+  EXPECT_EQ(count(perStep, "grad u + lap u (12), (13)"), 2 * steps) << "grad u, lap u at both stages";
+  const test::Store a(perStage.store(), parallel::Backend::cpu), b(perStep.store(), parallel::Backend::cpu),
+      f(finer.store(), parallel::Backend::cpu);
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_EQ(a.size(), f.size());
+  const auto ca = a.cview(), cb = b.cview(), cf = f.cview();
+  // The stores' orders depend on the history of the sorts: pair each particle with the
+  // nearest one of the same kind in the other run (they move apart by far less than delta0).
+  const auto nearest = [&](const auto& other, Index i) {
+    Index best = -1;
+    for (Index j = 0; j < a.size(); ++j)
+      if (other.kind[j] == ca.kind[i] &&
+          (best < 0 || norm(other.position[j] - ca.position[i]) < norm(other.position[best] - ca.position[i])))
+        best = j;
+    return best;
+  };
+  double duStep = 0, duTime = 0, dpStep = 0, dpTime = 0, dx = 0;
+  for (Index i = 0; i < a.size(); ++i) {
+    const Index j = nearest(cb, i), k = nearest(cf, i);
+    dx = std::max({dx, norm(ca.position[i] - cb.position[j]), norm(ca.position[i] - cf.position[k])});
+    duStep = std::max(duStep, norm(ca.velocity[i] - cb.velocity[j]));
+    duTime = std::max(duTime, norm(ca.velocity[i] - cf.velocity[k]));
+    dpStep = std::max(dpStep, std::abs(ca.p[i] - cb.p[j]));
+    dpTime = std::max(dpTime, std::abs(ca.p[i] - cf.p[k]));
+  }
+  std::printf("per step against per stage: |du| %.3e |dp| %.3e; dt/2 against dt: |du| %.3e |dp| %.3e\n", duStep, dpStep,
+              duTime, dpTime);
+  ASSERT_LT(dx, 0.05 * delta0) << "the pairs are the same particles";
+  EXPECT_GT(duStep, 0.0) << "the per-step path is another path";
+  // Seen (CPU, double): |du| 2.6e-6 against 9.3e-3, |dp| 0.013 Pa against 89 Pa.
+  EXPECT_LT(duStep, 0.01 * duTime);
+  EXPECT_LT(dpStep, 0.01 * dpTime);
+  EXPECT_GT(maxFluidSpeed(a), 0.02) << "the lid must have set the fluid moving";
+}
+
 // The kernels specialised on the scene (FluidSolverSettings::specialisedKernels): the cavity
 // between symmetry planes has no periodic axis, so its step goes without the minimum image;
 // 20 steps equal the general path's bit for bit, and the run moved. A periodic box, or the

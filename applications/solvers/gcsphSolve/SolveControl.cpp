@@ -85,8 +85,8 @@ SolveControl readSolveControl(const CaseDictionaries& d)
   const core::Dictionary& s = d.sphSchemes;
   s.checkKeys({"kernel", "support", "gradientCorrection", "laplacianCorrection", "massCorrection", "shifting",
                "courantFactor", "expectedMaxSpeed", "minEigenRatioB", "minPivotRatioBhat", "wallViscousTerm",
-               "velocityDerivatives", "neighbourCellsPerSupport", "neighbourList", "neighbourListSkin",
-               "specialisedKernels"});
+               "velocityDerivatives", "correctionTensors", "neighbourCellsPerSupport", "neighbourList",
+               "neighbourListSkin", "specialisedKernels"});
   s.getEnumOrDefault("kernel", {"quintic"}, "quintic");
   c.fluid.support = s.getOrDefault<double>("support", 3.0);
   positive(s, "support", c.fluid.support);
@@ -118,6 +118,9 @@ SolveControl readSolveControl(const CaseDictionaries& d)
   // the same to round-off, a choice of speed per back-end.
   c.fluid.velocityInCorrectionPass =
       s.getEnumOrDefault("velocityDerivatives", {"ownPass", "correctionPass"}, "ownPass") == "correctionPass";
+  // B, Bhat and V at every stage or once per step (FluidSolverSettings::correctionsPerStep).
+  c.fluid.correctionsPerStep =
+      s.getEnumOrDefault("correctionTensors", {"perStage", "perStep"}, "perStage") == "perStep";
   // Cells of the neighbour search per support radius (sph/CellGrid.hpp): speed only.
   c.fluid.neighbourCellsPerSupport =
       s.getOrDefault<int>("neighbourCellsPerSupport", sph::defaultCellsPerSupport);

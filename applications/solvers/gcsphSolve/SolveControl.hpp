@@ -26,7 +26,9 @@
 //   velocityDerivatives, neighbourCellsPerSupport, neighbourList (auto | rows | slices),
 //   specialisedKernels: speed choices, the same result (sph/FluidSolverSettings.hpp);
 //   neighbourListSkin (0, in delta0; 0 to 1): the list kept over steps, the same result to
-//   round-off without shifting (with it, shifting sees the pairs at the moved positions)
+//   round-off without shifting (with it, shifting sees the pairs at the moved positions);
+//   correctionTensors (perStage | perStep): B, Bhat and V at every stage of (20)-(22) or
+//   once per step, a choice of speed that changes the result by O(dt)
 // constant/transportProperties: rho0, nu, cs (required), gamma (7)
 // constant/g (optional): g (x y z) [m/s^2] (required in the file), applyToFluid (no): the
 //   body force on the fluid of (13) and (25) is g only with applyToFluid yes
