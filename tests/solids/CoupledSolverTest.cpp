@@ -11,6 +11,7 @@
 //   of 16 steps equals 8 + 8 steps restarted from the store and <time>/solids bit for bit;
 // - the guard puts a fluid particle that came too close to (or into) a body back at
 //   delta0/4 and removes its normal velocity into the body relative to the surface;
+// - B, Bhat once per step (correctionTensors perStep) move it as at every stage, to 1e-4;
 // - bad set-ups are errors; CPU and CUDA agree on a short coupled run (skips without a
 //   device).
 #include "solids/CoupledSolver.hpp"
@@ -171,6 +172,32 @@ TEST(CoupledSolver, HeavySphereSinksAndASplitRunEqualsOneRunBitwise)
   EXPECT_EQ(x.state.angularVelocity, y.state.angularVelocity);
   EXPECT_EQ(one.loads()[0].pressureForce, second.loads()[0].pressureForce);
   EXPECT_EQ(one.loads()[0].viscousMoment, second.loads()[0].viscousMoment);
+}
+
+TEST(CoupledSolver, CorrectionsOncePerStepMoveTheSinkingSphereAsPerStage)
+{
+  // sphSchemes correctionTensors perStep (FluidSolverSettings::correctionsPerStep) in the
+  // coupled step: its two evaluations of F share the first's V, B and Bhat as the fluid-only
+  // step's do. The heavy sphere's velocity after 16 steps agrees with the per-stage run's to
+  // 1e-4 of it, its loads to 1e-3, and the runs are not the same (the setting took effect).
+  test::SphereInBox o;
+  o.density = 2 * o.rho0;
+  test::CoupledCase c = test::buildSphereInBox(o);
+  const double dt = c.settings.dt;
+  Solver perStage(parallel::Exec::cpu(), c.settings, c.store, c.bodies, o.gravity, 0.0);
+  c.settings.correctionsPerStep = true;
+  Solver perStep(parallel::Exec::cpu(), c.settings, c.store, c.bodies, o.gravity, 0.0);
+  for (int k = 0; k < 16; ++k) {
+    perStage.step(k * dt);
+    perStep.step(k * dt);
+  }
+  const Vector3d va = perStage.bodies()[0].state.velocity, vb = perStep.bodies()[0].state.velocity;
+  const Vector3d fa = hydrodynamicForce(perStage.loads()[0]), fb = hydrodynamicForce(perStep.loads()[0]);
+  std::printf("per stage v_y %.9g, per step v_y %.9g; |F| %.6g, |dF| %.3g\n", va.y(), vb.y(), fa.norm(), (fa - fb).norm());
+  EXPECT_LT(va.y(), 0.0);
+  EXPECT_LT((va - vb).norm(), 1e-4 * va.norm());
+  EXPECT_LT((fa - fb).norm(), 1e-3 * fa.norm());
+  EXPECT_NE(va, vb) << "the per-step path is another path";
 }
 
 TEST(CoupledSolver, BadSetUpsAreErrors)
