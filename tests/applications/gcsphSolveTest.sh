@@ -33,6 +33,12 @@ runWith() {
     setKey "$work/$1/$2" "$3" "$4"
     "$solve" -case "$work/$1" > "$work/$1/log" 2>&1
 }
+# refusedChoice NAME KEY BAD CHOICE: sphSchemes KEY set to BAD stops the solver with an
+# error that names KEY and lists CHOICE among the allowed values.
+refusedChoice() {
+    runWith "$1" system/sphSchemes "$2" "$3"
+    [ $? -ne 0 ] && grep -q "$2" "$work/$1/log" && grep -q "$4" "$work/$1/log"
+}
 # sameAsOne NAME: the case wrote the run "one"'s diagnostics and time folders, byte for byte.
 sameAsOne() {
     cmp -s "$work/one/postProcessing/diagnostics/0/diagnostics.dat" "$work/$1/postProcessing/diagnostics/0/diagnostics.dat" &&
@@ -150,10 +156,7 @@ for v in boundary fluidMean; do
 done
 ! diff -q "$work/visc-boundary/0.01/lagrangian/boundary/p" "$work/visc-fluidMean/0.01/lagrangian/boundary/p" > /dev/null
 check "wallViscousTerm fluidMean and boundary give different wall pressures" $?
-newCase "$work/viscBad"
-setKey "$work/viscBad/system/sphSchemes" wallViscousTerm fluid
-"$solve" -case "$work/viscBad" > "$work/viscBad/log" 2>&1; rc=$?
-[ $rc -ne 0 ] && grep -q "wallViscousTerm" "$work/viscBad/log" && grep -q "fluidMean" "$work/viscBad/log"
+refusedChoice viscBad wallViscousTerm fluid fluidMean
 check "unknown wallViscousTerm is an error listing the choices" $?
 
 # sphSchemes velocityDerivatives: grad u and lap u in their own pass (default) or inside the
@@ -182,10 +185,7 @@ rc=$?
 check "correctionTensors perStep: kinetic energy at 0.01 as perStage's to 1e-4, not the same ($(ke "$work/one") / $(ke "$work/perStep"))" $rc
 awk '$1 == "correction" && $2 == "B," { n = $NF } END { exit !(n == 20) }' "$work/perStep/log"
 check "correctionTensors perStep: one correction pass per step (20 in 20 steps)" $?
-newCase "$work/perBad"
-setKey "$work/perBad/system/sphSchemes" correctionTensors perSecond
-"$solve" -case "$work/perBad" > "$work/perBad/log" 2>&1; rc=$?
-[ $rc -ne 0 ] && grep -q "correctionTensors" "$work/perBad/log" && grep -q "perStep" "$work/perBad/log"
+refusedChoice perBad correctionTensors perSecond perStep
 check "unknown correctionTensors is an error listing the choices" $?
 
 # sphSchemes specialisedKernels (default yes): these cases have no periodic axis, so they
