@@ -4,7 +4,8 @@
 // rest; the cavity at delta0 = 0.05 (20 x 20 x 2) runs 200 steps stably and the lid
 // drives a flow of the right sign; a run split in two equals one run bit for bit; the
 // velocity derivatives inside the correction pass give the run of their own pass to
-// round-off; the kernels specialised on a box without periodic axes give the general
+// round-off; B and Bhat once per step move the run by under 1 % of its time-step error; the
+// kernels specialised on a box without periodic axes give the general
 // path's run bit for bit, and so do the two layouts of the neighbour list; a boundary pressure past the tensile limit of (4) stops the run naming that
 // particle.
 #include "FluidStepTestSupport.hpp"
