@@ -262,21 +262,21 @@ template <class Real> template <class NV> void FluidSolver<Real>::evaluateRatesO
   // B, Bhat recomputed per stage: positions are those of the step, but V = m / rho changes;
   // or, with correctionsPerStep, at the step's first evaluation only, V with them
   // (FluidSolverSettings.hpp). grad^c u and lap^c u in one pass after B's, or inside it.
-  const bool reuseCorrections = settings_.correctionsPerStep && correctionsOfThisStep_;
+  const bool buildCorrections = !(settings_.correctionsPerStep && correctionsOfThisStep_);
   correctionsOfThisStep_ = true;
   const CorrectionOutput<Real> correction{b_.view(), bhat_.view(), flags_.view()};
   const VelocityDerivativesOutput<Real> velocity{gradU_.view(), lapU_.view()};
   const OperatorFields<Real> fields{volume_.cview(), b_.cview(), bhat_.cview()};
-  if (!reuseCorrections) {
+  if (buildCorrections) {
     timer_.mark("volume");
     parallel::parallelFor(exec_, n, VolumeKernel<Real>{c.mass, c.rho, volume_.view()});
   }
-  if (!reuseCorrections && settings_.velocityInCorrectionPass) {
+  if (buildCorrections && settings_.velocityInCorrectionPass) {
     timer_.mark("correction B, Bhat (10)-(11) + grad u, lap u");
     runCorrectionWithVelocity<Real>(exec_, kernel_, nv, volume_.cview(), all, correction, c.velocity, velocity,
                                     settings_.correction);
   } else {
-    if (!reuseCorrections) {
+    if (buildCorrections) {
       timer_.mark("correction B, Bhat (10)-(11)");
       runCorrectionTensors<Real>(exec_, kernel_, nv, volume_.cview(), all, correction, settings_.correction);
     }

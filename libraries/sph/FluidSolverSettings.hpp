@@ -40,10 +40,11 @@ struct FluidSolverSettings {
   // stage reuses them) or at every stage (false, NUMERICS.md "Time integration" allows
   // both; sphSchemes correctionTensors perStage | perStep). The positions do not change
   // between the stages, only V does, by O(dt div u): perStep keeps every operator of a
-  // stage exact for linear fields (B and the sums share V) and saves one neighbour walk
-  // per step (two with velocityInCorrectionPass off: the second stage's grad u, lap u then
-  // run in their own pass); the stage-2 rates differ by O(dt), the order of the
-  // scheme's own time error (tests/benchmarks/RESULTS.md measures both).
+  // stage exact for linear fields (B and the sums share V). With velocityInCorrectionPass
+  // off it saves one neighbour walk per step (the second stage's correction pass); with it
+  // on, the second stage's fused pass becomes grad u, lap u's own pass: as many walks, a
+  // lighter one. The stage-2 rates differ by O(dt V div u) (tests/sph/FluidStepTest: under
+  // 1 % of the run's own time-step error; tests/benchmarks/RESULTS.md the CPU ratio).
   bool correctionsPerStep = false;
   // Cells of the neighbour search per support radius (CellGrid::reach: 1, 2 or 3; sphSchemes
   // neighbourCellsPerSupport): a speed choice, the neighbours found are the same.

@@ -11,7 +11,7 @@
 //   of 16 steps equals 8 + 8 steps restarted from the store and <time>/solids bit for bit;
 // - the guard puts a fluid particle that came too close to (or into) a body back at
 //   delta0/4 and removes its normal velocity into the body relative to the surface;
-// - B, Bhat once per step (correctionTensors perStep) move it as at every stage, to 1e-4;
+// - B, Bhat once per step (correctionTensors perStep) move it as at every stage, to 1e-6;
 // - bad set-ups are errors; CPU and CUDA agree on a short coupled run (skips without a
 //   device).
 #include "solids/CoupledSolver.hpp"
@@ -178,8 +178,9 @@ TEST(CoupledSolver, CorrectionsOncePerStepMoveTheSinkingSphereAsPerStage)
 {
   // sphSchemes correctionTensors perStep (FluidSolverSettings::correctionsPerStep) in the
   // coupled step: its two evaluations of F share the first's V, B and Bhat as the fluid-only
-  // step's do. The heavy sphere's velocity after 16 steps agrees with the per-stage run's to
-  // 1e-4 of it, its loads to 1e-3, and the runs are not the same (the setting took effect).
+  // step's do. The heavy sphere's velocity and loads after 16 steps agree with the
+  // per-stage run's to 1e-6 of them (seen: 1e-9), and the runs are not the same (the
+  // setting took effect).
   test::SphereInBox o;
   o.density = 2 * o.rho0;
   test::CoupledCase c = test::buildSphereInBox(o);
@@ -195,8 +196,8 @@ TEST(CoupledSolver, CorrectionsOncePerStepMoveTheSinkingSphereAsPerStage)
   const Vector3d fa = hydrodynamicForce(perStage.loads()[0]), fb = hydrodynamicForce(perStep.loads()[0]);
   std::printf("per stage v_y %.9g, per step v_y %.9g; |F| %.6g, |dF| %.3g\n", va.y(), vb.y(), fa.norm(), (fa - fb).norm());
   EXPECT_LT(va.y(), 0.0);
-  EXPECT_LT((va - vb).norm(), 1e-4 * va.norm());
-  EXPECT_LT((fa - fb).norm(), 1e-3 * fa.norm());
+  EXPECT_LT((va - vb).norm(), 1e-6 * va.norm());
+  EXPECT_LT((fa - fb).norm(), 1e-6 * fa.norm());
   EXPECT_NE(va, vb) << "the per-step path is another path";
 }
 

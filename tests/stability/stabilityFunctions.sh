@@ -245,17 +245,16 @@ stabClassify() { # dir
 # Growth of max|rho/rho0 - 1| and of the kinetic energy over the writes of
 # postProcessing/diagnostics/0/diagnostics.dat (columns: time kineticEnergy maxU
 # minRho/rho0 maxRho/rho0 fallbacksB fallbacksBhat boundaryFallbacks guardInterventions
-# meanRho/rho0; older runs' files lack the last column). meanRhoEnd: the last write's mean
-# rho/rho0 (the closed cavity's drift, tests/stability/RESULTS.md).
+# meanRho/rho0; older runs' files lack the last column).
 stabDiagnostics() { # dir
     local dat=$1/postProcessing/diagnostics/0/diagnostics.dat
     if [ ! -f "$dat" ]; then
-        printf 'densErr0=-\ndensErrEnd=-\ndensRate=-\nke0=-\nkeEnd=-\nkeRate=-\nguard=-\nmeanRhoEnd=-\nwrites=0\n'; return
+        printf 'densErr0=-\ndensErrEnd=-\ndensRate=-\nke0=-\nkeEnd=-\nkeRate=-\nguard=-\nwrites=0\n'; return
     fi
     awk '!/^#/ && NF >= 9 {
             n++; t[n] = $1; k[n] = $2
             a = $4 - 1; if (a < 0) a = -a; b = $5 - 1; if (b < 0) b = -b; e[n] = a > b ? a : b
-            g = $9; mr = NF >= 10 ? $10 : "-" }
+            g = $9 }
          function rate(v,   i, m, sx, sy, sxx, sxy, x, y, c) {
             # least squares of log v over t, writes in the second half of the run
             c = 0
@@ -265,9 +264,9 @@ stabDiagnostics() { # dir
             return sprintf("%.4g", (c * sxy - sx * sy) / (c * sxx - sx * sx))
          }
          END {
-            if (n == 0) { printf "densErr0=-\ndensErrEnd=-\ndensRate=-\nke0=-\nkeEnd=-\nkeRate=-\nguard=-\nmeanRhoEnd=-\nwrites=0\n"; exit }
+            if (n == 0) { printf "densErr0=-\ndensErrEnd=-\ndensRate=-\nke0=-\nkeEnd=-\nkeRate=-\nguard=-\nwrites=0\n"; exit }
             printf "densErr0=%.4g\ndensErrEnd=%.4g\ndensRate=%s\n", e[1], e[n], rate(e)
-            printf "ke0=%.6g\nkeEnd=%.6g\nkeRate=%s\nguard=%s\nmeanRhoEnd=%s\nwrites=%d\n", k[1], k[n], rate(k), g, mr, n }' "$dat"
+            printf "ke0=%.6g\nkeEnd=%.6g\nkeRate=%s\nguard=%s\nwrites=%d\n", k[1], k[n], rate(k), g, n }' "$dat"
 }
 
 # The value of KEY in a record file.
