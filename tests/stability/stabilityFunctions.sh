@@ -132,8 +132,8 @@ stabSetSampleDepth() { # dir B
 
 # The settling cylinder (tutorials/settlingCylinder) in the quick box of its Allrun -quick
 # (10 x 15 mm, released at (5, 10) mm), B = 10 delta0, deltaT from (24) so that the
-# courant factor acts. U_max = expectedMaxSpeed 0.07 m/s. Not in the default case list:
-# its coupled run goes unstable at 0.67 ms (tutorial README, Status); name it to try.
+# courant factor acts. U_max = expectedMaxSpeed 0.07 m/s. Not in the default case list
+# (a double-precision coupled run: on the CPU 1e5 steps take hours); name it to run it.
 stabCase_settlingCylinder_source() { echo tutorials/settlingCylinder; }
 stabCase_settlingCylinder_umax() { echo 0.07; }
 stabCase_settlingCylinder_delta0() { echo 5e-4; }
