@@ -4,7 +4,8 @@
 # restart (endTime T in one go against T/2 then startFrom latestTime to T: the files must
 # be equal byte for byte), SIGTERM (the step finishes, the time is written, exit 0), an
 # instability (clear message, exit 1, last good time kept), bad input, and the scheme's
-# switches (wallViscousTerm, shifting boundaries, laplacianCorrection), and the writes in the
+# switches (wallViscousTerm, shifting boundaries, laplacianCorrection), the mass correction's
+# stability number (logged; warned and named in the stop above its bound), and the writes in the
 # background (the same files as in the step; a failed background write stops the run).
 # Usage: gcsphSolveTest.sh <bin dir> <source dir>
 set -u
@@ -118,6 +119,22 @@ setKey "$work/bad/system/controlDict" endTime 1
 "$solve" -case "$work/bad" > "$work/bad/log" 2>&1; rc=$?
 [ $rc -ne 0 ] && grep -q "went unstable at step" "$work/bad/log" && grep -qE "(fluid|boundary) particle [0-9]+ at" "$work/bad/log"; check "instability: message and exit 1" $?
 [ -z "$(ls -A "$work/bad" | grep -E '^\.')" ] && [ -f "$work/bad/0/lagrangian/fluid/positions" ]; check "instability: time 0 intact, no temporary left" $?
+
+# The mass correction's stability number (sph/MassCorrectionStability.hpp): Gamma 10 at
+# cs dt / delta0 = 0.1 logs N = 0.1 without a warning; Gamma 50 (N = 0.5, the lattice's
+# bound) is warned at the start and goes unstable at the corner within the 20 steps, its
+# stop naming the number instead of the generic advice.
+grep -q "mass correction (14): Gamma (cs dt / delta0)^2 = 0.1, stable on a regular lattice up to 0.5" "$work/one/log" &&
+    ! grep -q "gcsph warning: mass correction" "$work/one/log"
+check "mass correction number logged (0.1), no warning" $?
+newCase "$work/mcHigh"
+sed -i 's/Gamma .*/Gamma 50;/' "$work/mcHigh/system/sphSchemes"
+"$solve" -case "$work/mcHigh" > "$work/mcHigh/log" 2>&1; rc=$?
+[ $rc -eq 1 ] && grep -q "gcsph warning: mass correction (14): Gamma (cs dt / delta0)^2 = 0.5, .*above 0.3" "$work/mcHigh/log" &&
+    grep -q "went unstable at step .*Gamma (cs dt / delta0)^2 = 0.5 is above 0.3 (warned at the start)" "$work/mcHigh/log"
+ok=$?
+check "mass correction at N = 0.5: warned, unstable within 20 steps, the stop names N (exit $rc)" $ok
+grep -q "Reduce deltaT (courantFactor), raise cs" "$work/bad/log"; check "other instabilities keep the generic advice" $?
 
 # Bad input.
 newCase "$work/typo"

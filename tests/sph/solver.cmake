@@ -1,5 +1,6 @@
 # Tests of the fluid solver (libraries/sph solver.cmake): equation of state (4), time step
-# (24), wall pressure (25), symmetry (27), both in one pass, continuity (12)/(14), shifting
+# (24), the mass correction's stability bound, wall pressure (25), symmetry (27), both in one
+# pass, continuity (12)/(14), shifting
 # (17)-(19), the penetration guard, and whole steps of
 # FluidSolver (fluid at rest, hydrostatic box, the cavity). The FluidStep tests run on
 # every back-end (CUDA cases skip without a device); the others on the CPU.
@@ -7,6 +8,7 @@ gcsph_add_test(sphSolverTest
   SOURCES
     ${CMAKE_CURRENT_LIST_DIR}/EquationOfStateTest.cpp
     ${CMAKE_CURRENT_LIST_DIR}/TimeStepTest.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/MassCorrectionStabilityTest.cpp
     ${CMAKE_CURRENT_LIST_DIR}/WallPressureTest.cpp
     ${CMAKE_CURRENT_LIST_DIR}/SymmetryTest.cpp
     ${CMAKE_CURRENT_LIST_DIR}/BoundaryValuesTest.cpp

@@ -67,6 +67,7 @@
 #include "solids/SolidsSeriesRows.hpp"
 #include "solids/SolidsState.hpp"
 #include "sph/FluidSolver.hpp"
+#include "sph/MassCorrectionStability.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -86,6 +87,12 @@ namespace {
 
 using solve::num;
 using solve::vec;
+
+// The explicit stability number of the mass correction (14) for the run's settings.
+sph::MassCorrectionStability massCorrectionStability(const solve::SolveControl& c)
+{
+  return sph::massCorrectionStability(c.fluid.Gamma, c.fluid.dt, c.fluid.cs, c.fluid.delta0, c.fluid.support);
+}
 
 // The one piece of process-wide state: a signal can only set a flag (async-signal-safe).
 volatile std::sig_atomic_t stopRequested = 0;
@@ -187,8 +194,12 @@ public:
           os << "|rho/rho0 - 1| = " << bad->value << " > maxDensityVariation " << control_.fluid.densityLimit;
         else
           os << "|u| = " << bad->value << " > cs = " << control_.fluid.cs;
-        os << ". Nothing was written for this time; the last written time folder is intact. Reduce deltaT "
-              "(courantFactor), raise cs, or check the initial state.";
+        os << ". Nothing was written for this time; the last written time folder is intact. ";
+        if (const auto mc = massCorrectionStability(control_); mc.warn())
+          os << "The mass correction's Gamma (cs dt / delta0)^2 = " << num(mc.number, 3) << " is above "
+             << num(mc.warnLimit, 3) << " (warned at the start): lower massCorrection/Gamma or deltaT (courantFactor).";
+        else
+          os << "Reduce deltaT (courantFactor), raise cs, or check the initial state.";
         throw core::Error(os.str());
       }
       const bool write = schedule.due(step, t);
@@ -505,6 +516,17 @@ int run(int argc, char* argv[])
     const int rc = solve::runPureDem(caseDir, control, start, *bodies, log, stopRequested); // DemRun.hpp
     log.info("End");
     return rc;
+  }
+  if (control.fluid.Gamma > 0) {
+    const auto mc = massCorrectionStability(control);
+    const std::string line = "mass correction (14): Gamma (cs dt / delta0)^2 = " + num(mc.number, 3) +
+                             ", stable on a regular lattice up to " + num(mc.latticeLimit, 3);
+    if (!mc.warn())
+      log.info(line);
+    else
+      log.warning(line + "; above " + num(mc.warnLimit, 3) + " (0.6 of it) the cavity's corner particles went " +
+                  "unstable within tens to hundreds of steps (libraries/sph/MassCorrectionStability.hpp, " +
+                  "tests/stability/RESULTS.md): lower massCorrection/Gamma in system/sphSchemes or deltaT (courantFactor)");
   }
   const int rc = control.doublePrecision ? Run<double>(caseDir, control, exec, start, bodies, log).loop()
                                          : Run<float>(caseDir, control, exec, start, bodies, log).loop();
