@@ -19,7 +19,8 @@ for t in "$bin"/*Test "$bin"/*Tests; do
     rc=$?
     passed=$(grep -oE '\[  PASSED  \] [0-9]+' "$out/$name.log" | grep -oE '[0-9]+$')
     skipped=$(grep -oE '\[  SKIPPED \] [0-9]+' "$out/$name.log" | head -1 | grep -oE '[0-9]+$')
-    failed=$(grep -oE '\[  FAILED  \] [0-9]+ test' "$out/$name.log" | grep -oE '[0-9]+' | head -1)
+    # Each failed test's own line ("[  FAILED  ] Name (N ms)"; --gtest_brief prints no list).
+    failed=$(grep -E '^\[  FAILED  \] .* \([0-9]+ ms\)$' "$out/$name.log" | sort -u | wc -l)
     summary+=("$(printf '%-30s rc=%d passed=%s skipped=%s failed=%s' "$name" "$rc" "${passed:-0}" "${skipped:-0}" "${failed:-0}")")
     if [ $rc -ne 0 ]; then status=1; grep -E 'FAILED|Failure' -A3 "$out/$name.log" | head -30; fi
 done

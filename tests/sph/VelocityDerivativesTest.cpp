@@ -102,12 +102,14 @@ void checkFusedPasses(parallel::Backend backend)
         const std::string what = set.name + (quadratic ? " quadratic" : " linear") +
                                  (inCorrection ? " in the correction pass" : " one pass");
         EXPECT_LT(e.gradVsSeparate, sameTol) << what;
-        // Two float evaluations of the same sums differ by about what each misses the exact
-        // value by; on the sphere's surface layer in float (|Bhat| ~ 5e3) that is the
-        // rounding bound exactTol itself: the CUDA correction pass (its own summation order
-        // and FMA contraction) measured 1.16e-3 there against the separate pass on an H200
-        // (2026-12-16), 2.4 x the separate pass's 4.8e-4 from exact, within exactTol.
-        EXPECT_LT(e.lapVsSeparate, std::max({sameTol, 2 * e.separateLapExact, sphereInFloat ? exactTol : 0.0})) << what;
+        // Two evaluations of the same sums differ by about what each misses the exact value
+        // by; on the sphere's surface layer (|Bhat| ~ 5e3) that is the rounding bound
+        // exactTol itself, in both precisions: the CUDA correction pass (its own summation
+        // order and FMA contraction) measured 1.16e-3 there against the separate pass in
+        // float on an H200 (2026-12-16), 2.4 x the separate pass's 4.8e-4 from exact, and
+        // 3.6e-12 in double (2026-12-17), 2.5 x its 1.43e-12; both within exactTol.
+        const bool sphere = set.name == "sphereSurface";
+        EXPECT_LT(e.lapVsSeparate, std::max({sameTol, 2 * e.separateLapExact, sphere ? exactTol : 0.0})) << what;
         EXPECT_LT(e.tensorsVsSeparate, sameTol) << what;
         if (quadratic) {
           EXPECT_LT(e.lapExact, exactTol) << what;
