@@ -4,6 +4,7 @@
 #include "solids/ContactDetection.hpp"
 #include "solids/ContactLaw.hpp"
 #include "solids/DictionaryLookup.hpp"
+#include "solids/PlanarConstraint.hpp"
 #include "solids/RigidBodyMotion.hpp"
 #include "solids/SolidsDict.hpp"
 
@@ -56,6 +57,7 @@ DemScene demScene(const SolidsDict& solids, const geometry::BoxDomain& domain)
     b.prescribed = def.body.prescribed;
     b.mass = def.body.mass;
     b.inertiaBody = def.body.inertiaBody;
+    b.planeNormal = def.body.planeNormal;
     const double spacing = solids.contact.meshSphereSpacing > 0.0 ? solids.contact.meshSphereSpacing
                                                                   : defaultMeshSphereSpacing(def.shape->boundingBox());
     b.shape = std::make_shared<const ContactShape>(ContactShape::fromShape(*def.shape, def.shapeCentre, spacing));
@@ -86,10 +88,31 @@ void adoptBodies(DemScene& scene, const std::vector<RigidBody>& bodies)
            " kg here");
     d.mass = r.mass;
     d.inertiaBody = r.inertiaBody;
+    d.planeNormal = r.planeNormal;
     d.prescribed = r.prescribed;
   }
 }
 
+
+// dW/dt (body frame) of body i at orientation R and body-frame W under the world moment M:
+// (35), or for a planar body its rate about the plane's normal (PlanarConstraint.hpp).
+Eigen::Vector3d DemStepper::angularRate(std::size_t i, const Eigen::Matrix3d& R, const Eigen::Vector3d& W,
+                                        const Eigen::Vector3d& M) const
+{
+  const DemBody& b = scene_.bodies[i];
+  if (isPlanar(b.planeNormal))
+    return R.transpose() * planarAngularAcceleration(b.planeNormal, R, b.inertiaBody, M);
+  return inertiaInverse_[i] * (R.transpose() * M - W.cross(b.inertiaBody * W));
+}
+
+// The part of angularRate linear in M (a change of the moment by dM).
+Eigen::Vector3d DemStepper::momentRate(std::size_t i, const Eigen::Matrix3d& R, const Eigen::Vector3d& dM) const
+{
+  const DemBody& b = scene_.bodies[i];
+  if (isPlanar(b.planeNormal))
+    return R.transpose() * planarAngularAcceleration(b.planeNormal, R, b.inertiaBody, dM);
+  return inertiaInverse_[i] * (R.transpose() * dM);
+}
 
 DemStepper::DemStepper(DemScene scene) : scene_(std::move(scene))
 {
@@ -422,20 +445,18 @@ std::vector<DemLoad> DemStepper::advance(DemState& state, double dt, const std::
       const DemLoad e = external(i);
       const DemLoad& now = state.contact[i];
       const DemLoad& before = state.previousContact[i];
-      const Eigen::Vector3d a = (now.force + e.force) / b.mass + scene_.gravity;
+      const Eigen::Vector3d a = inPlane(b.planeNormal, (now.force + e.force) / b.mass + scene_.gravity);
       const Eigen::Matrix3d R = s.orientation.toRotationMatrix();
       const Eigen::Vector3d W = R.transpose() * s.angularVelocity;
-      const Eigen::Vector3d Wdot =
-          inertiaInverse_[i] * (R.transpose() * (now.moment + e.moment) - W.cross(b.inertiaBody * W));
+      const Eigen::Vector3d Wdot = angularRate(i, R, W, now.moment + e.moment);
       s.velocity += 0.5 * h * a; // v^{1/2}
       halfW[i] = W + 0.5 * h * Wdot;
       s.position += h * s.velocity;
       s.orientation = (s.orientation * rotationQuaternion(h * halfW[i])).normalized();
       // The velocities at the new positions, for the dashpots: v^{1/2} + h/2 a(t + 3h/4),
       // the contact's rate extrapolated linearly from the last two evaluations.
-      const Eigen::Vector3d aAhead = a + extrapolate * (now.force - before.force) / b.mass;
-      const Eigen::Vector3d WdotAhead =
-          Wdot + extrapolate * (inertiaInverse_[i] * (R.transpose() * (now.moment - before.moment)));
+      const Eigen::Vector3d aAhead = a + inPlane(b.planeNormal, extrapolate * (now.force - before.force) / b.mass);
+      const Eigen::Vector3d WdotAhead = Wdot + extrapolate * momentRate(i, R, now.moment - before.moment);
       velocity_[i] = s.velocity + 0.5 * h * aAhead;
       angularVelocity_[i] = s.orientation.toRotationMatrix() * (halfW[i] + 0.5 * h * WdotAhead);
     }
@@ -451,12 +472,9 @@ std::vector<DemLoad> DemStepper::advance(DemState& state, double dt, const std::
         continue;
       RigidBodyState& s = state.bodies[i];
       const DemLoad e = external(i);
-      s.velocity += 0.5 * h * ((state.contact[i].force + e.force) / b.mass + scene_.gravity);
+      s.velocity += 0.5 * h * inPlane(b.planeNormal, (state.contact[i].force + e.force) / b.mass + scene_.gravity);
       const Eigen::Matrix3d R = s.orientation.toRotationMatrix();
-      const Eigen::Vector3d W =
-          halfW[i] + 0.5 * h *
-                         (inertiaInverse_[i] * (R.transpose() * (state.contact[i].moment + e.moment) -
-                                                halfW[i].cross(b.inertiaBody * halfW[i])));
+      const Eigen::Vector3d W = halfW[i] + 0.5 * h * angularRate(i, R, halfW[i], state.contact[i].moment + e.moment);
       s.angularVelocity = R * W;
     }
   }

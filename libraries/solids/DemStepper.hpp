@@ -72,6 +72,7 @@ struct DemBody {
   PrescribedMotion prescribed; // motion prescribed
   double mass = 0.0;
   Eigen::Matrix3d inertiaBody = Eigen::Matrix3d::Identity(); // about the centre, body frame
+  Eigen::Vector3d planeNormal = Eigen::Vector3d::Zero();      // planar motion (PlanarConstraint.hpp); zero: none
   std::shared_ptr<const ContactShape> shape;                 // body frame
   int material = 0;                                          // in the scene's ContactSettings
 };
@@ -178,6 +179,10 @@ private:
 
   // The normal law of a contact between `first` (body, or -1 - wall) and body `second`.
   NormalLaw normalLaw(int first, int second) const;
+  // dW/dt of body i under the world moment M ((35), or planar), and its part linear in M.
+  Eigen::Vector3d angularRate(std::size_t i, const Eigen::Matrix3d& R, const Eigen::Vector3d& W,
+                              const Eigen::Vector3d& M) const;
+  Eigen::Vector3d momentRate(std::size_t i, const Eigen::Matrix3d& R, const Eigen::Vector3d& dM) const;
 
   DemScene scene_;
   std::vector<Eigen::Matrix3d> inertiaInverse_;

@@ -59,6 +59,9 @@ struct RigidBody {
   double volume = 0.0;                       // m^3, exact (geometry::MassProperties)
   double mass = 0.0;                         // density * volume
   Eigen::Matrix3d inertiaBody = Eigen::Matrix3d::Zero();  // about the centre, body frame
+  // Free bodies: zero, or the unit normal of the plane the body moves in (it turns about it
+  // only; solidsDict planarMotion, PlanarConstraint.hpp).
+  Eigen::Vector3d planeNormal = Eigen::Vector3d::Zero();
   RigidBodyState state;
 };
 

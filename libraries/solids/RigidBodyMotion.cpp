@@ -1,6 +1,7 @@
 #include "solids/RigidBodyMotion.hpp"
 
 #include "core/Error.hpp"
+#include "solids/PlanarConstraint.hpp"
 #include "solids/PrescribedMotionCalculus.hpp"
 
 #include <Eigen/Cholesky>
@@ -49,10 +50,13 @@ FreeBody freeBody(const RigidBody& body)
   return f;
 }
 
-// dW/dt of (35) in the body frame, for the world moment m and body-frame W, orientation R.
+// dW/dt of (35) in the body frame, for the world moment m and body-frame W, orientation R;
+// for a planar body about the plane's normal only (PlanarConstraint.hpp).
 Eigen::Vector3d angularRate(const FreeBody& f, const Eigen::Matrix3d& r, const Eigen::Vector3d& w,
-                            const Eigen::Vector3d& moment)
+                            const Eigen::Vector3d& moment, const Eigen::Vector3d& planeNormal)
 {
+  if (isPlanar(planeNormal))
+    return r.transpose() * planarAngularAcceleration(planeNormal, r, f.inertia, moment);
   return f.llt.solve(r.transpose() * moment - w.cross(f.inertia * w));
 }
 
@@ -104,7 +108,7 @@ BodyAcceleration bodyAcceleration(const RigidBody& body, const RigidBodyState& s
   const FreeBody f = freeBody(body);
   const Eigen::Matrix3d r = state.orientation.normalized().toRotationMatrix();
   const Eigen::Vector3d w = r.transpose() * state.angularVelocity;
-  return {loads.force() / f.mass, r * angularRate(f, r, w, loads.moment())};
+  return {inPlane(body.planeNormal, loads.force() / f.mass), r * angularRate(f, r, w, loads.moment(), body.planeNormal)};
 }
 
 BodyStage predictBody(const RigidBody& body, const BodyLoads& loads, double t, double dt)
@@ -125,8 +129,8 @@ BodyStage predictBody(const RigidBody& body, const BodyLoads& loads, double t, d
   const FreeBody f = freeBody(body);
   const Eigen::Matrix3d r = s.state.orientation.toRotationMatrix();
   const Eigen::Vector3d w = r.transpose() * body.state.angularVelocity;  // W^n
-  const Eigen::Vector3d a = loads.force() / f.mass;                      // (34)
-  const Eigen::Vector3d dw = angularRate(f, r, w, loads.moment());        // (35)
+  const Eigen::Vector3d a = inPlane(body.planeNormal, loads.force() / f.mass);  // (34)
+  const Eigen::Vector3d dw = angularRate(f, r, w, loads.moment(), body.planeNormal); // (35)
   s.state.velocity = body.state.velocity + dt * a;                         // (20)
   s.state.angularVelocity = r * (w + dt * dw);
   s.acceleration = {a, r * dw};
@@ -156,8 +160,8 @@ BodyStage correctBody(const RigidBody& body, const BodyStage& predicted, const B
   const Eigen::Matrix3d r = qn.toRotationMatrix();
   const Eigen::Vector3d wn = r.transpose() * n.angularVelocity;                  // W^n
   const Eigen::Vector3d wStar = r.transpose() * predicted.state.angularVelocity;  // W*
-  const Eigen::Vector3d a = loads.force() / f.mass;                               // F(f*), (34)
-  const Eigen::Vector3d dw = angularRate(f, r, wStar, loads.moment());            // F(f*), (35)
+  const Eigen::Vector3d a = inPlane(body.planeNormal, loads.force() / f.mass);    // F(f*), (34)
+  const Eigen::Vector3d dw = angularRate(f, r, wStar, loads.moment(), body.planeNormal); // F(f*), (35)
   const Eigen::Vector3d v1 = 0.5 * (predicted.state.velocity + n.velocity + dt * a);  // (21)-(22)
   const Eigen::Vector3d w1 = 0.5 * (wStar + wn + dt * dw);
   s.state.position = n.position + 0.5 * dt * (n.velocity + v1);  // (23), trapezoid

@@ -43,6 +43,30 @@ Eigen::Quaterniond readOrientation(const core::Dictionary& body, const std::stri
   return Eigen::Quaterniond(Eigen::AngleAxisd(angle * std::numbers::pi / 180.0, axis.normalized())).normalized();
 }
 
+// planarMotion (n): a free body moving in the plane normal to n, turning about n only
+// (PlanarConstraint.hpp); its initial velocity must lie in the plane and its angular velocity
+// along n.
+void readPlanarMotion(const core::Dictionary& d, const std::string& name, RigidBody& b)
+{
+  if (!d.found("planarMotion"))
+    return;
+  const Eigen::Vector3d n = vector3(d.get<std::array<double, 3>>("planarMotion"));
+  const auto fail = [&](const std::string& what) {
+    throw core::FatalIOError(whereOf(d, "planarMotion"), "body '" + name + "': " + what, scoped(d, "planarMotion"));
+  };
+  if (b.motion != BodyMotion::free)
+    fail("planarMotion constrains a free body; this one is " + motionName(b.motion));
+  if (!n.allFinite() || !(n.norm() > 0.0))
+    fail("planarMotion must be a finite, non-zero normal of the plane the body moves in, e.g. (0 0 1)");
+  b.planeNormal = n.normalized();
+  const double scale = std::max(1.0, b.state.velocity.norm());
+  if (std::abs(b.planeNormal.dot(b.state.velocity)) > 1e-12 * scale)
+    fail("the initial velocity has a component along the planarMotion normal; give one in the plane");
+  const Eigen::Vector3d w = b.state.angularVelocity;
+  if ((w - b.planeNormal * b.planeNormal.dot(w)).norm() > 1e-12 * std::max(1.0, w.norm()))
+    fail("the initial angular velocity is not along the planarMotion normal; a planar body turns about it only");
+}
+
 // motion, velocity and angularVelocity (SolidsDict.hpp, Motion).
 void readMotion(const core::Dictionary& d, const std::string& name, RigidBody& b)
 {
@@ -83,13 +107,14 @@ void readMotion(const core::Dictionary& d, const std::string& name, RigidBody& b
   }
   if (b.motion == BodyMotion::prescribed)  // constant velocity: one row
     b.prescribed = PrescribedMotion{{0.0}, {b.state.velocity}, {b.state.angularVelocity}};
+  readPlanarMotion(d, name, b);
 }
 
 BodyDefinition readBody(const core::Dictionary& d, const std::string& name, const Eigen::Vector3d& gravity,
                         const core::Dictionary& top, const std::filesystem::path& caseRoot)
 {
   d.checkKeys({"shape", "density", "position", "orientation", "velocity", "angularVelocity", "motion",
-               "characteristicLength", "projectedAreaDirection", "material"});
+               "planarMotion", "characteristicLength", "projectedAreaDirection", "material"});
   BodyDefinition def;
   def.where = d.where();
   RigidBody& b = def.body;

@@ -15,6 +15,8 @@
 //           velocity    (0 0 0);         // optional, world frame, m/s
 //           angularVelocity (0 0 0);     // optional, world frame, rad/s
 //           motion      free;            // optional: free (default) | fixed | prescribed
+//           planarMotion (0 0 1);        // optional, free bodies: moves in the plane normal
+//                                        // to it and turns about it only (below)
 //           characteristicLength 2.5e-3; // optional (see below)
 //           projectedAreaDirection (0 -1 0);  // optional, default: along gravity
 //           material    glass;           // optional, default solid: its contact parameters
@@ -57,7 +59,11 @@
 //         angularVelocity ((0 0 0) (0 0 0) (0 0 0));
 //     }
 // moves with it, its value at t = 0 being the initial velocity (the body's velocity and
-// angularVelocity are then not given).
+// angularVelocity are then not given). `planarMotion (nx ny nz);` constrains a free body to
+// the plane normal to n (the loads' components along n and the moments about the plane's
+// axes are taken by the constraint, PlanarConstraint.hpp): the 2-D motion of a body that
+// spans a slab between symmetry planes; its initial velocity must lie in the plane and its
+// angular velocity along n (errors otherwise, as for a fixed or prescribed body with it).
 //
 // Characteristic length (the Re of the drag coefficient (36)): the sphere's diameter; for
 // the other shapes the diameter of the sphere of equal projected area, sqrt(4 A_p / pi),

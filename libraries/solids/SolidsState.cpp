@@ -3,6 +3,7 @@
 
 #include "core/Dictionary.hpp"
 #include "core/Error.hpp"
+#include "solids/PlanarConstraint.hpp"
 #include "solids/PrescribedTable.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -125,7 +126,8 @@ BodyRecord readBody(const core::Dictionary& d, const std::string& name)
 {
   std::vector<std::string> allowed{"motion",          "density",      "volume",        "mass",
                                    "inertia",         "position",     "orientation",   "velocity",
-                                   "angularVelocity", "projectedArea", "characteristicLength", "prescribedMotion"};
+                                   "angularVelocity", "projectedArea", "characteristicLength", "prescribedMotion",
+                                   "planarMotion"};
   for (const LoadField& f : loadFields) allowed.push_back(f.key);
   d.checkKeys(allowed);
 
@@ -159,6 +161,14 @@ BodyRecord readBody(const core::Dictionary& d, const std::string& name)
     const core::Dictionary& m = d.subDict("prescribedMotion");
     m.checkKeys({"times", "velocity", "angularVelocity"});
     b.prescribed = readPrescribedMotion(m, name);
+  }
+  if (d.found("planarMotion")) { // the plane's unit normal (PlanarConstraint.hpp)
+    const Eigen::Vector3d n = vector3(d, "planarMotion");
+    if (b.motion != BodyMotion::free)
+      fail(d, "planarMotion", name, "only a free body has a planarMotion (motion is " + motionName(b.motion) + ")");
+    if (!(std::abs(n.norm() - 1.0) <= unitTolerance))
+      fail(d, "planarMotion", name, "the planarMotion normal must be a unit vector, its norm is " + number(n.norm()));
+    b.planeNormal = n.normalized();
   }
   return r;
 }
@@ -200,6 +210,7 @@ void writeSolidsState(const std::filesystem::path& file, const std::vector<BodyR
     d.setItems("characteristicLength", {item(r.characteristicLength, n, "characteristicLength")});
     for (const LoadField& f : loadFields) d.setItems(f.key, items(r.loads.*f.member, n, f.key));
     if (b.motion == BodyMotion::prescribed) writePrescribedMotion(d.addSubDict("prescribedMotion"), b.prescribed, n);
+    if (isPlanar(b.planeNormal)) d.setItems("planarMotion", items(b.planeNormal, n, "planarMotion"));
   }
   out.write(file);
 }

@@ -8,7 +8,8 @@
 //    (5/7) g sin a, within 1 %;
 //  - a floor that slides (a movingWall) drags a cube at mu g until it rides along;
 //  - rolling friction (ContactLaw.hpp, Rolling): a sphere rolling on a level floor slows at
-//    (5/7) mu_r g within 1 %, stops and stays put; without it, it rolls on.
+//    (5/7) mu_r g within 1 %, stops and stays put; without it, it rolls on;
+//  - planarMotion in the sub-steps: on a slope along its normal a planar cube stays put.
 #include "DemSceneSupport.hpp"
 #include "geometry/PolyhedronBuilders.hpp"
 #include "geometry/Sphere.hpp"
@@ -179,6 +180,36 @@ TEST(DemFriction, RollingFrictionStopsARollingSphere)
               without.acceleration, without.vStop);
   EXPECT_LT(std::abs(without.acceleration), 1e-3 * std::abs(expected));
   EXPECT_NEAR(without.vStop, 0.05, 1e-4);
+}
+
+// planarMotion in the DEM sub-steps (DemStepper, PlanarConstraint.hpp): on the 30 degree
+// incline, its slope turned to run along z (g = g (0, -cos a, -sin a)), a planar cube (n = z)
+// cannot slide down it or tip over: it settles on the floor at rest, at its z, untilted;
+// the same cube unconstrained slides down the slope at g (sin a - mu cos a).
+TEST(DemFriction, PlanarMotionHoldsTheCubeOffTheSlopeAlongItsNormal)
+{
+  const double side = 1e-2, a = 30.0 * std::numbers::pi / 180.0;
+  const auto run = [&](bool planar) {
+    DemBody cube = test::demBody("cube", geometry::cuboid(Vector3d::Constant(side)), 2500);
+    if (planar) cube.planeNormal = Vector3d::UnitZ();
+    DemScene scene;
+    scene.contact = ContactSettings::uniform(ContactParameters{e, tc, mu});
+    scene.gravity = g * Vector3d(0, -std::cos(a), -std::sin(a));
+    scene.walls = contactWalls(test::boxWithWalls({-1, 0, -1}, {1, 1, 1}, {2}));
+    scene.bodies = {cube};
+    DemStepper dem(scene);
+    DemState s = dem.start({test::at({0, 0.5 * side, 0})});
+    dem.advance(s, 0.2);
+    return s.bodies[0];
+  };
+  const RigidBodyState planar = run(true), free = run(false);
+  EXPECT_EQ(planar.position.z(), 0.0);
+  EXPECT_EQ(planar.velocity.z(), 0.0);
+  EXPECT_LT(planar.angularVelocity.head<2>().norm(), 1e-12);
+  EXPECT_LT(std::hypot(planar.orientation.x(), planar.orientation.y()), 1e-12);
+  EXPECT_LT(planar.velocity.norm(), 1e-6);
+  EXPECT_NEAR(planar.position.y(), 0.5 * side, 1e-3 * side); // resting on the spring (8e-7 m)
+  EXPECT_LT(free.velocity.z(), -0.5 * g * (std::sin(a) - mu * std::cos(a)) * 0.2);
 }
 
 } // namespace

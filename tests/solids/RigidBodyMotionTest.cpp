@@ -6,7 +6,8 @@
 // - a constant moment about a principal axis: the exact angle (theta = M t^2 / (2 I));
 // - fixed bodies never move; prescribed bodies follow their table (position and angle are
 //   the exact integrals); the quaternion stays unit;
-// - the stage accelerations for (25), weight and buoyancy (28), and the errors.
+// - the stage accelerations for (25), weight and buoyancy (28), and the errors;
+// - planarMotion: in the plane and about its normal only, at the constraint's exact rates.
 #include "solids/RigidBodyMotion.hpp"
 
 #include "core/Error.hpp"
@@ -355,4 +356,60 @@ TEST(RigidBodyMotion, RejectsBadBodiesAndStepsNamingTheBody)
   table.motion = BodyMotion::prescribed;  // with an empty table
   expectError(table, 1e-3, "an empty prescribed table");
   EXPECT_THROW(bodyAcceleration(massless, massless.state, {}, 0.0), gcsph::core::Error);
+}
+
+// planarMotion (PlanarConstraint.hpp): under a constant force and moment with components
+// out of the plane z = const, a body whose inertia is not diagonal in the world frame (turned
+// 30 deg about z, off-diagonal body terms) moves in the plane and turns about z only, at the
+// exact rates of the constraint: a = (F_x, F_y, 0) / m, d w_z / dt = M_z / (n . I_w n).
+// Unconstrained, the same loads tilt it (checked, so that the test can fail).
+TEST(RigidBodyMotion, PlanarMotionKeepsTheBodyInItsPlane)
+{
+  const auto body = [](bool planar) {
+    RigidBody b;
+    b.name = "prism";
+    b.motion = BodyMotion::free;
+    b.density = 2.0;
+    b.volume = 0.5;
+    b.mass = 1.0;
+    Eigen::Matrix3d i;
+    i << 1.0, 0.1, 0.2, 0.1, 2.0, 0.3, 0.2, 0.3, 3.0;
+    b.inertiaBody = i;
+    b.state.position = Vector3d(0.1, 0.2, 0.5);
+    b.state.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.5236, Vector3d::UnitZ()));
+    if (planar) b.planeNormal = Vector3d::UnitZ();
+    return b;
+  };
+  BodyLoads loads;
+  loads.pressureForce = Vector3d(1.0, -2.0, 3.0);
+  loads.pressureMoment = Vector3d(0.4, -0.5, 0.6);
+  const LoadsAt constant = [&](const RigidBodyState&) { return loads; };
+  RigidBody planar = body(true), free = body(false);
+  const double dt = 1e-3;
+  const int n = 200;
+  const Eigen::Matrix3d r0 = planar.state.orientation.toRotationMatrix();
+  const double izz = Vector3d::UnitZ().dot(r0 * planar.inertiaBody * r0.transpose() * Vector3d::UnitZ());
+  for (int k = 0; k < n; ++k) {
+    step(planar, constant, k * dt, dt);
+    step(free, constant, k * dt, dt);
+  }
+  const double t = n * dt;
+  EXPECT_EQ(planar.state.position.z(), 0.5);
+  EXPECT_EQ(planar.state.velocity.z(), 0.0);
+  EXPECT_NEAR(planar.state.velocity.x(), 1.0 * t, 1e-12);
+  EXPECT_NEAR(planar.state.velocity.y(), -2.0 * t, 1e-12);
+  EXPECT_NEAR(planar.state.position.x(), 0.1 + 0.5 * t * t, 1e-12);
+  EXPECT_LT(planar.state.angularVelocity.head<2>().norm(), 1e-14);
+  EXPECT_NEAR(planar.state.angularVelocity.z(), 0.6 / izz * t, 1e-12);
+  // Turned about z only: the quaternion's x and y parts stay zero, its angle grows as M t^2 / (2 I).
+  EXPECT_LT(std::hypot(planar.state.orientation.x(), planar.state.orientation.y()), 1e-14);
+  const double angle = 2.0 * std::atan2(planar.state.orientation.z(), planar.state.orientation.w());
+  EXPECT_NEAR(angle - 0.5236, 0.6 / izz * t * t / 2, 1e-10);
+  // The stage acceleration (25) uses is the constrained one.
+  const BodyAcceleration a = bodyAcceleration(planar, planar.state, loads, t);
+  EXPECT_EQ(a.linear.z(), 0.0);
+  EXPECT_LT(a.angular.head<2>().norm(), 1e-14);
+  // Without the constraint the same loads move it along z and tilt it.
+  EXPECT_GT(std::abs(free.state.velocity.z()), 0.1 * t);
+  EXPECT_GT(free.state.angularVelocity.head<2>().norm(), 0.01 * t);
 }

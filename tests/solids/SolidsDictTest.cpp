@@ -169,6 +169,20 @@ TEST(SolidsDict, MotionFreeFixedPrescribedAndItsTable)
   const RigidBody free = body("        velocity (1 0 0);\n");
   EXPECT_EQ(free.motion, BodyMotion::free);
   EXPECT_EQ(free.state.velocity, Eigen::Vector3d(1, 0, 0));
+  EXPECT_TRUE(free.planeNormal.isZero(0.0));
+
+  // planarMotion: the plane's normal, made unit; velocity in the plane, angular velocity along it.
+  const RigidBody planar = body("        velocity (1 0 0);\n        angularVelocity (0 0 3);\n"
+                                "        planarMotion (0 0 2);\n");
+  EXPECT_EQ(planar.planeNormal, Eigen::Vector3d(0, 0, 1));
+  const std::string at = sphereEntries; // lines 6-8; the entry below is line 9
+  expectError(oneBody(at + "        planarMotion (0 0 1);\n        motion fixed;\n"), 9,
+              "planarMotion constrains a free body; this one is fixed");
+  expectError(oneBody(at + "        planarMotion (0 0 0);\n"), 9, "finite, non-zero normal");
+  expectError(oneBody(at + "        planarMotion (0 0 1);\n        velocity (0 0.1 0.1);\n"), 9,
+              "the initial velocity has a component along the planarMotion normal");
+  expectError(oneBody(at + "        planarMotion (0 0 1);\n        angularVelocity (1 0 0);\n"), 9,
+              "the initial angular velocity is not along the planarMotion normal");
 }
 
 TEST(SolidsDict, CharacteristicLengthAndProjectedAreaDirection)

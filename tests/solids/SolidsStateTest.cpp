@@ -50,6 +50,7 @@ std::vector<BodyRecord> awkwardBodies()
   a.loads.contactMoment = {-11, 12, -13};
   a.projectedArea = std::numbers::pi * 1.5625e-6;
   a.characteristicLength = 2.5e-3;
+  a.body.planeNormal = {0.6, 0.0, 0.8}; // planarMotion (PlanarConstraint.hpp)
 
   BodyRecord b;
   b.body.name = "lid";
@@ -67,6 +68,7 @@ std::vector<BodyRecord> awkwardBodies()
   BodyRecord c = a;
   c.body.name = "anchor";
   c.body.motion = BodyMotion::fixed;
+  c.body.planeNormal.setZero();
   return {a, b, c};
 }
 
@@ -98,6 +100,7 @@ void expectBitwiseEqual(const BodyRecord& x, const BodyRecord& y)
   EXPECT_EQ(x.body.prescribed.times, y.body.prescribed.times);
   EXPECT_EQ(x.body.prescribed.velocity, y.body.prescribed.velocity);
   EXPECT_EQ(x.body.prescribed.angularVelocity, y.body.prescribed.angularVelocity);
+  for (int k = 0; k < 3; ++k) EXPECT_TRUE(same(x.body.planeNormal[k], y.body.planeNormal[k])) << k;
 }
 
 TEST(SolidsState, RoundTripIsBitwise)
@@ -247,6 +250,15 @@ TEST_F(SolidsStateRejects, PrescribedTableOnlyOnPrescribedBodies)
   text = std::regex_replace(text, std::regex("times +\\(0 0\\.1 "), "times (0 0.5 ");
   writeText(file(), text);
   expectError("times must strictly increase", "lid");
+}
+
+TEST_F(SolidsStateRejects, PlanarMotionOnlyOnFreeBodiesWithAUnitNormal)
+{
+  replaceLine("planarMotion", "(0 0 2)");
+  expectError("the planarMotion normal must be a unit vector");
+  SetUp();
+  replaceLine("motion", "fixed");
+  expectError("only a free body has a planarMotion");
 }
 
 TEST(SolidsState, MissingFileOrNoBody)
