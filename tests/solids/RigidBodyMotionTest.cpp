@@ -366,12 +366,9 @@ TEST(RigidBodyMotion, RejectsBadBodiesAndStepsNamingTheBody)
 TEST(RigidBodyMotion, PlanarMotionKeepsTheBodyInItsPlane)
 {
   const auto body = [](bool planar) {
-    RigidBody b;
+    RigidBody b = asymmetricBody(); // mass 1, at rest below
     b.name = "prism";
-    b.motion = BodyMotion::free;
-    b.density = 2.0;
-    b.volume = 0.5;
-    b.mass = 1.0;
+    b.state.angularVelocity.setZero();
     Eigen::Matrix3d i;
     i << 1.0, 0.1, 0.2, 0.1, 2.0, 0.3, 0.2, 0.3, 3.0;
     b.inertiaBody = i;
