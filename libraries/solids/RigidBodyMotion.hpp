@@ -27,6 +27,10 @@
 // (exact for a constant angular velocity) with the mean of W^n and W^{n+1}, second order by
 // the first Magnus term. Heun (20)-(22) on (v, W) is second order, so the body is too.
 //
+// A free body with a planeNormal (solidsDict planarMotion) takes the constrained rates of
+// PlanarConstraint.hpp in (34)-(35): the force in the plane, the angular acceleration along
+// the normal; its velocities then stay in the plane and along the normal.
+//
 // Fixed bodies never move: their state keeps its position and orientation, its velocities
 // are zero, whatever the loads. Prescribed bodies take v and w (world) from their table at
 // the stage's time (predictBody: t + dt, the time f* estimates; correctBody: t + dt), and
