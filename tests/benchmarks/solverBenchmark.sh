@@ -43,16 +43,20 @@
 # neighbourListSkin; the run starts from rest, so the list outlives more steps than in a
 # developed flow: the log says how many builds), and the correction tensors B, Bhat (with
 # V) at every stage against once per step (sphSchemes correctionTensors: one correction
-# pass fewer per step); each with the ratio of the means.
+# pass fewer per step); then with the fluid moving at 1 m/s along z (a list with a skin
+# rebuilt every few steps, as in a developed flow) the skin against none, and the
+# tutorial's settings against the skin and per-step tensors together; each with the ratio
+# of the means.
 # Usage: tests/benchmarks/solverBenchmark.sh BIN_DIR
 # Environment: STEPS (100), SIZES (fluid particles, "1e5 1e6 4e6"), PRECISIONS ("float
 # double"), SUPPORTS ("3 2.4"), OUT (logs; default a temporary folder), CHECK (1: run step 2),
 # BACKEND (cuda; cpu runs the same table on the host, e.g. to try the script out),
 # VELOCITY_DERIVATIVES (sphSchemes velocityDerivatives: ownPass | correctionPass; default
 # the tutorial's), VARIANT_SIZE (fluid particles of the variants, 1e6; 0 skips them),
-# VARIANTS (which: "specialised cells layout writes writecost skin perstep", the default, or a subset).
+# VARIANTS (which: "specialised cells layout writes writecost skin perstep skinmoving combined", the
+# default, or a subset).
 set -uo pipefail
-[ $# -ge 1 ] || { sed -n 2,46p "$0"; exit 2; }
+[ $# -ge 1 ] || { sed -n 2,57p "$0"; exit 2; }
 bin=$(cd "$1" && pwd)
 root=$(cd "$(dirname "$0")/../.." && pwd)
 out=${OUT:-$(mktemp -d)}
@@ -127,7 +131,7 @@ printf '%s\n' "${rows[@]}"
 
 # The variants: A B A B, then the ratio of the means (B / A: above 1, A is faster).
 vsize=${VARIANT_SIZE:-1e6}
-want() { case " ${VARIANTS:-specialised cells layout writes writecost skin perstep} " in *" $1 "*) return 0 ;; esac; return 1; }
+want() { case " ${VARIANTS:-specialised cells layout writes writecost skin perstep skinmoving combined} " in *" $1 "*) return 0 ;; esac; return 1; }
 variant() { # metric (ms | wallMs), title, A label, B label, then A's settings, "--", B's settings
     local metric=$1 title=$2 la=$3 lb=$4 a=() b=() k msA=() msB=()
     shift 4
@@ -160,6 +164,15 @@ if [ "$vsize" != 0 ]; then
         system/sphSchemes:neighbourListSkin=0 -- system/sphSchemes:neighbourListSkin=0.1
     want perstep && variant ms "cavity (periodic z)" "B, Bhat per stage" "B, Bhat per step" \
         system/sphSchemes:correctionTensors=perStage -- system/sphSchemes:correctionTensors=perStep
+    # In motion: the fluid started at U = (0 0 1) m/s along the periodic z axis (a uniform
+    # translation of 0.0091 delta0 a step, as a developed cavity's fastest particles), so a
+    # skin of 0.1 delta0 is rebuilt about every 5 steps instead of once.
+    moving=("system/particleDict:fluidRegions/cavity/U=(0 0 1)")
+    want skinmoving && variant ms "cavity (periodic z), fluid moving at 1 m/s" "list every step" "skin 0.1 delta0" \
+        "${moving[@]}" system/sphSchemes:neighbourListSkin=0 -- "${moving[@]}" system/sphSchemes:neighbourListSkin=0.1
+    want combined && variant ms "cavity (periodic z), fluid moving at 1 m/s" "the tutorial's settings" \
+        "skin 0.1 delta0 + B, Bhat per step" "${moving[@]}" -- "${moving[@]}" system/sphSchemes:neighbourListSkin=0.1 \
+        system/sphSchemes:correctionTensors=perStep
 fi
 rm -rf "$work"
 exit $status
