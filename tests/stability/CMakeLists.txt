@@ -11,3 +11,9 @@ set_tests_properties(stability.quick PROPERTIES LABELS "unit;stability" TIMEOUT 
 add_test(NAME accuracy.quick
   COMMAND ${GCSPH_SOURCE_ROOT}/tests/benchmarks/accuracy/quickAccuracy.sh ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(accuracy.quick PROPERTIES LABELS "unit;accuracy" TIMEOUT 300)
+
+# planeTables on a map of real runs (maps/, 2026-12-17): a cell of the table it must print,
+# and a file that is not a map refused.
+add_test(NAME stability.planeTables
+  COMMAND bash -c "python3 '${CMAKE_CURRENT_SOURCE_DIR}/planeTables' '${CMAKE_CURRENT_SOURCE_DIR}/maps/cavity-d0.1-courantGamma.dat' | grep -qF '| 0.4 | 0.298 s (step 82) (0.16, 0.84) | 96.4 s (step 26503) (0.04, 0.96) | 7.2 s (step 1980) (0.04, 0.92) |' && ! python3 '${CMAKE_CURRENT_SOURCE_DIR}/planeTables' '${CMAKE_CURRENT_SOURCE_DIR}/README.md' 2>/dev/null")
+set_tests_properties(stability.planeTables PROPERTIES LABELS "unit;stability" TIMEOUT 60)

@@ -5,6 +5,7 @@
 # last good time folder intact and readable), the step and time where it failed and where,
 # the growth of max|rho/rho0 - 1| and of the kinetic energy over the writes, wall time and
 # particle-steps/s. Output in -out: map.dat (one row per run), map.md (the same as a table),
+# planes.md (each plane as a table of its two parameters' values, ./planeTables),
 # runs.tar.gz (each run's logs, diagnostics.dat and record) and, where gnuplot is installed,
 # stabilityMap.png (./plotStabilityMap). README.md beside this script says how to run it on
 # the GPU machine.
@@ -217,6 +218,7 @@ awk 'BEGIN { print "| run | outcome | clean | step reached / target | t [s] | wh
              print "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |" }
      !/^#/ { printf "| %s | %s | %s | %s / %s | %s | %s (%s) | %s -> %s (%s) | %s -> %s (%s) | %s | %s | %s |\n",
              $1, $10, $11, $13, $12, $14, $16, $15, $17, $18, $19, $20, $21, $22, $23, $24, $25 }' "$out/map.dat" > "$out/map.md"
+python3 "$here/planeTables" "$out/map.dat" > "$out/planes.md" || echo "stabilitySweep: planes.md not made" >&2
 (cd "$out" && tar czf runs.tar.gz runs && rm -rf runs)
 [ "${removeWork:-no}" = yes ] && rm -rf "$work"
 "$here/plotStabilityMap" "$out/map.dat" "$out/stabilityMap.png"
@@ -225,7 +227,7 @@ echo "== outcomes"
 awk '!/^#/ { n[$10]++ } END { for (o in n) printf "  %-9s %d\n", o, n[o] }' "$out/map.dat"
 unclean=$(awk '!/^#/ && $11 != "yes" && $10 != "budget" { print $1 " (" $10 ", " $15 ")" }' "$out/map.dat")
 budgetUnclean=$(awk '!/^#/ && $11 != "yes" && $10 == "budget" { print $1 }' "$out/map.dat")
-echo "map: $out/map.dat, $out/map.md"
+echo "map: $out/map.dat, $out/map.md, $out/planes.md"
 [ -n "$budgetUnclean" ] && echo "budget runs whose last time folder did not read back: $budgetUnclean"
 if [ -n "$unclean" ] || [ -n "$budgetUnclean" ]; then
     echo "runs that did not end cleanly:"; echo "$unclean" | sed 's/^/  /'
