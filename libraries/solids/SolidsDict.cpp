@@ -107,7 +107,6 @@ void readMotion(const core::Dictionary& d, const std::string& name, RigidBody& b
   }
   if (b.motion == BodyMotion::prescribed)  // constant velocity: one row
     b.prescribed = PrescribedMotion{{0.0}, {b.state.velocity}, {b.state.angularVelocity}};
-  readPlanarMotion(d, name, b);
 }
 
 BodyDefinition readBody(const core::Dictionary& d, const std::string& name, const Eigen::Vector3d& gravity,
@@ -145,6 +144,7 @@ BodyDefinition readBody(const core::Dictionary& d, const std::string& name, cons
   b.state.position = vector3(d.get<std::array<double, 3>>("position"));
   b.state.orientation = readOrientation(d, name);
   readMotion(d, name, b);
+  readPlanarMotion(d, name, b);
 
   // A_p along gravity (or the given direction), the body in its initial orientation: the
   // direction in the body frame is q^-1 d.

@@ -178,6 +178,9 @@ TEST(SolidsDict, MotionFreeFixedPrescribedAndItsTable)
   const std::string at = sphereEntries; // lines 6-8; the entry below is line 9
   expectError(oneBody(at + "        planarMotion (0 0 1);\n        motion fixed;\n"), 9,
               "planarMotion constrains a free body; this one is fixed");
+  expectError(oneBody(at + "        planarMotion (0 0 1);\n        motion { type prescribed; times (0 1); "
+                           "velocity ((0 0 0) (0 -1 0)); angularVelocity ((0 0 0) (0 0 0)); }\n"),
+              9, "planarMotion constrains a free body; this one is prescribed");
   expectError(oneBody(at + "        planarMotion (0 0 0);\n"), 9, "finite, non-zero normal");
   expectError(oneBody(at + "        planarMotion (0 0 1);\n        velocity (0 0.1 0.1);\n"), 9,
               "the initial velocity has a component along the planarMotion normal");
