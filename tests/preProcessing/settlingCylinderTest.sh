@@ -82,6 +82,9 @@ grep -q "volume 2.34375e-08 m^3" "$work/c/log.gcsphMeshSolids" &&
     grep -q "projected area 1.25e-05 m^2, characteristic length 0.0025 m" "$work/c/log.gcsphMeshSolids" &&
     grep -q "faces on symmetry planes, not sampled (the body continues through the plane): zMin 4.6875e-06 m^2, zMax 4.6875e-06 m^2" "$work/c/log.gcsphMeshSolids"
 check "volume 3 r^2 l, shadow 2 r l along gravity, l_c = 2 r, the two ends (3 r^2 each) not sampled" $?
+grep -q "motion free in the plane normal to (0 0 1) (planarMotion)" "$work/c/log.gcsphMeshSolids" &&
+    grep -qE "^ +planarMotion +\(0 0 1\);" "$work/c/0/solids"
+check "planarMotion (0 0 1): in the mesher's summary and the state file" $?
 grep -q "fallbacks B 0, Bhat 0" "$work/c/log.gcsphCheckParticles"; check "no correction fallback at delta0 = 5e-4" $?
 [ ! -e "$work/c/log.gcsphSolve" ]; check "-pre stops before gcsphSolve" $?
 # The old prism, its caps delta0/2 off the symmetry planes (no fluid between): refused.

@@ -32,6 +32,7 @@
 #include "solids/BodySurfacePolygons.hpp"
 #include "solids/FluidCarving.hpp"
 #include "solids/PlacedBody.hpp"
+#include "solids/PlanarConstraint.hpp"
 #include "solids/SolidsDict.hpp"
 #include "solids/SolidsState.hpp"
 #include "solids/SymmetryPlaneFaces.hpp"
@@ -207,7 +208,8 @@ int run(int argc, char* argv[])
     const double exactArea = d.shape->surfaceArea();
     const double sampled = surface.sampledArea[b];
     log.info("Body " + std::to_string(b) + " '" + r.name + "': shape " + d.shapeType + ", " + d.shape->describe() +
-             ", motion " + solids::motionName(r.motion));
+             ", motion " + solids::motionName(r.motion) +
+             (solids::isPlanar(r.planeNormal) ? " in the plane normal to " + vec(r.planeNormal) + " (planarMotion)" : ""));
     log.info("  volume " + num(r.volume) + " m^3, density " + num(r.density) + " kg/m^3, mass " + num(r.mass) + " kg");
     log.info("  centre of mass " + vec(r.state.position) + " (world), " + vec(d.shapeCentre) + " (shape coordinates)");
     log.info("  principal moments of inertia " + vec(principal.eigenvalues()) + " kg m^2");
