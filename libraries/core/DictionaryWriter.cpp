@@ -19,6 +19,20 @@ std::string quoted(const std::string& s)
   return out + "\"";
 }
 
+// A list right after a number of integer syntax must carry its length: the reader takes
+// "N (" as the length N of the list that follows (Parser::parseElement), so "4 (a b)" would
+// read back as one list or fail. Written "4 2(a b)" it reads back as the two items.
+bool integerNumber(const DictionaryItem& item)
+{
+  return item.kind == DictionaryItem::Kind::number && !item.text.empty() &&
+         item.text.find_first_not_of("0123456789") == std::string::npos;
+}
+void appendLengthAfterInteger(std::string& out, const DictionaryItem* previous, const DictionaryItem& item)
+{
+  if (previous && integerNumber(*previous) && item.kind == DictionaryItem::Kind::list)
+    out += std::to_string(item.list.size());
+}
+
 void appendInline(std::string& out, const DictionaryItem& item)
 {
   switch (item.kind) {
@@ -29,6 +43,7 @@ void appendInline(std::string& out, const DictionaryItem& item)
     out += '(';
     for (std::size_t i = 0; i < item.list.size(); ++i) {
       if (i) out += ' ';
+      appendLengthAfterInteger(out, i ? &item.list[i - 1] : nullptr, item.list[i]);
       appendInline(out, item.list[i]);
     }
     out += ')';
@@ -52,11 +67,13 @@ std::string indent(int level) { return std::string(4 * static_cast<std::size_t>(
 void appendBlock(std::string& out, const DictionaryItem& item, int level)
 {
   out += std::to_string(item.list.size()) + "\n" + indent(level) + "(\n";
-  for (const auto& e : item.list) {
+  for (std::size_t k = 0; k < item.list.size(); ++k) {
+    const DictionaryItem& e = item.list[k];
     out += indent(level + 1);
-    if (isLong(e)) {
+    if (isLong(e)) {  // a block starts with its length
       appendBlock(out, e, level + 1);
     } else {
+      appendLengthAfterInteger(out, k ? &item.list[k - 1] : nullptr, e);
       appendInline(out, e);
     }
     out += "\n";
@@ -82,6 +99,7 @@ void appendEntries(std::string& out, const Dictionary& dict, int level)
       if (isLong(e.value[i])) {
         appendBlock(out, e.value[i], level);
       } else {
+        appendLengthAfterInteger(out, i ? &e.value[i - 1] : nullptr, e.value[i]);
         appendInline(out, e.value[i]);
       }
     }
@@ -96,6 +114,7 @@ std::string formatValue(const std::vector<DictionaryItem>& items)
   std::string out;
   for (std::size_t i = 0; i < items.size(); ++i) {
     if (i) out += ' ';
+    appendLengthAfterInteger(out, i ? &items[i - 1] : nullptr, items[i]);
     appendInline(out, items[i]);
   }
   return out;

@@ -204,6 +204,22 @@ TEST(Dictionary, WrongTypesName)
             "<input>:1:61: error: keyword 'm': expected a number, found 2 values");
 }
 
+// The reader takes an integer before '(' as the list's length, so a list written after an
+// integer item carries its length (the dictionary fuzzer's find of 2026-12-17: "u 4 4{x}"
+// was written "u 4 (x x x x)" and read back as one list, the 4 gone).
+TEST(Dictionary, AListAfterAnIntegerKeepsItsLength)
+{
+  const Dictionary a = Dictionary::parse("u 4 4{x};\nv (1 2(p q) 2 3(r s t));\nw 12 12{7};\nz 3.5 (a b);\n");
+  const std::string text = a.toString();
+  const Dictionary b = Dictionary::parse(text, "written");
+  EXPECT_EQ(a, b) << text;
+  EXPECT_EQ(b.toString(), text);
+  EXPECT_NE(text.find("u               4 4(x x x x);\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("v               (1 2(p q) 2 3(r s t));\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("z               3.5 (a b);\n"), std::string::npos) << text;  // not an integer: no length
+  ASSERT_EQ(b.findEntry("u")->value.size(), 2u);
+}
+
 TEST(Dictionary, WriterRoundTrips)
 {
   const Dictionary a = Dictionary::read(casesDir + "/controlDict");
