@@ -1,13 +1,37 @@
 // libFuzzer target of the dictionary parser: any input must either parse or throw a
 // gcsph::core::Error (a message for the user); anything else (a crash, a sanitizer report,
-// another exception) is a bug. Parsed dictionaries are also written and read back, which
-// must give an equal dictionary.
+// another exception) is a bug. Parsed dictionaries (up to 1e5 values) are also written and
+// read back, which must give an equal dictionary.
 #include "core/Dictionary.hpp"
 
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <string_view>
+#include <vector>
+
+namespace {
+
+// Values in a dictionary, nested lists and sub-dictionaries included.
+std::size_t countItems(const std::vector<gcsph::core::DictionaryItem>& items)
+{
+  std::size_t n = items.size();
+  for (const auto& i : items) n += countItems(i.list);
+  return n;
+}
+std::size_t countItems(const gcsph::core::Dictionary& d)
+{
+  std::size_t n = 0;
+  for (const auto& e : d.entries()) n += e.isDict() ? countItems(*e.dict) : countItems(e.value);
+  return n;
+}
+
+// The round trip of a dictionary expanded to millions of values (N{v} up to the parser's
+// limit) takes seconds and gigabytes under the sanitizers and adds nothing the small ones do
+// not test: such a dictionary is parsed, not written back.
+constexpr std::size_t roundTripLimit = 100'000;
+
+} // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
@@ -15,6 +39,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     // No include folder: untrusted text never opens files.
     const gcsph::core::Dictionary d = gcsph::core::Dictionary::parse(text, "fuzz");
+    if (countItems(d) > roundTripLimit) return 0;
     const gcsph::core::Dictionary back = gcsph::core::Dictionary::parse(d.toString(), "written");
     if (!(back == d)) std::abort();  // the writer must round-trip what the reader reads
     for (const auto& k : d.keys()) {

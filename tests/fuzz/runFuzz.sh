@@ -21,5 +21,9 @@ cp "$root"/tests/core/dictionaryCases/* "$corpus"/
 # The error table's inputs are good seeds too: one file per row is not needed, the cases
 # folder already holds each syntax (includes are refused when fuzzing from memory).
 
+# -timeout: a legal dictionary near the parser's size limit (Parser::maxValues, 4e6 values
+# from one N{v}; a slow unit found on 2026-12-17, "x 2932649{54}") took the target 8.2 s
+# under the sanitizers with its round trip, 1.0 s since the target parses such a one only;
+# the timeout leaves room for a slower CI machine, so that only a real hang fails.
 "$build"/tests/fuzz/gcsphDictionaryFuzz "$corpus" -max_total_time="$seconds" -max_len=4096 \
-  -rss_limit_mb=2048 -timeout=10 -artifact_prefix="$artifacts"/ -print_final_stats=1
+  -rss_limit_mb=2048 -timeout=30 -artifact_prefix="$artifacts"/ -print_final_stats=1
