@@ -29,6 +29,20 @@ std::string abbreviated(std::string text)
 
 }  // namespace
 
+std::size_t countValues(const std::vector<DictionaryItem>& items)
+{
+  std::size_t n = items.size();
+  for (const auto& i : items) n += countValues(i.list);
+  return n;
+}
+
+std::size_t countValues(const Dictionary& d)
+{
+  std::size_t n = d.entries().size();
+  for (const auto& e : d.entries()) n += e.dict ? countValues(*e.dict) : countValues(e.value);
+  return n;
+}
+
 Dictionary::Dictionary()
     : file_(std::make_shared<const std::string>("<dictionary>")),
       log_(std::make_shared<std::vector<SettingUsed>>())

@@ -130,4 +130,9 @@ private:
   DictionarySourceRange bodyEnd_;
 };
 
+// The values a dictionary or a value holds, each list element, nested list and entry counted
+// (the parser's measure of a dictionary's size, Parser::maxValues).
+std::size_t countValues(const std::vector<DictionaryItem>& items);
+std::size_t countValues(const Dictionary& d);
+
 }  // namespace gcsph::core

@@ -1,6 +1,7 @@
 #include "core/DictionaryConvert.hpp"
 
 #include "core/Error.hpp"
+#include "core/Token.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -33,11 +34,7 @@ const DictionaryItem& single(const DictionaryEntry& entry, const std::string& ke
 bool integerSyntax(std::string_view s)
 {
   if (!s.empty() && (s[0] == '+' || s[0] == '-')) s.remove_prefix(1);
-  if (s.empty()) return false;
-  for (char c : s) {
-    if (c < '0' || c > '9') return false;
-  }
-  return true;
+  return unsignedIntegerText(s);
 }
 
 // An integer from a number item: integer syntax is parsed exactly (no rounding through

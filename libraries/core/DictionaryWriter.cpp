@@ -1,6 +1,7 @@
 #include "core/DictionaryWriter.hpp"
 
 #include "core/Dictionary.hpp"
+#include "core/Token.hpp"
 
 namespace gcsph::core {
 
@@ -22,14 +23,10 @@ std::string quoted(const std::string& s)
 // A list right after a number of integer syntax must carry its length: the reader takes
 // "N (" as the length N of the list that follows (Parser::parseElement), so "4 (a b)" would
 // read back as one list or fail. Written "4 2(a b)" it reads back as the two items.
-bool integerNumber(const DictionaryItem& item)
-{
-  return item.kind == DictionaryItem::Kind::number && !item.text.empty() &&
-         item.text.find_first_not_of("0123456789") == std::string::npos;
-}
 void appendLengthAfterInteger(std::string& out, const DictionaryItem* previous, const DictionaryItem& item)
 {
-  if (previous && integerNumber(*previous) && item.kind == DictionaryItem::Kind::list)
+  if (previous && previous->kind == DictionaryItem::Kind::number && unsignedIntegerText(previous->text) &&
+      item.kind == DictionaryItem::Kind::list)
     out += std::to_string(item.list.size());
 }
 

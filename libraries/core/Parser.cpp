@@ -14,25 +14,7 @@ namespace gcsph::core {
 
 namespace {
 
-bool integerSyntax(const Token& t)
-{
-  if (t.kind != Token::Kind::number || t.text.empty()) return false;
-  return std::all_of(t.text.begin(), t.text.end(), [](char c) { return c >= '0' && c <= '9'; });
-}
-
-std::size_t countValues(const std::vector<DictionaryItem>& items)
-{
-  std::size_t n = items.size();
-  for (const auto& i : items) n += countValues(i.list);
-  return n;
-}
-
-std::size_t countValues(const Dictionary& d)
-{
-  std::size_t n = d.entries().size();
-  for (const auto& e : d.entries()) n += e.dict ? countValues(*e.dict) : countValues(e.value);
-  return n;
-}
+bool integerSyntax(const Token& t) { return t.kind == Token::Kind::number && unsignedIntegerText(t.text); }
 
 std::string describeToken(const Token& t)
 {

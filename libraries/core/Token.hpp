@@ -4,6 +4,7 @@
 // value into the original text, leaving the rest of the file byte-for-byte unchanged.
 #include <cstddef>
 #include <string>
+#include <string_view>
 
 namespace gcsph::core {
 
@@ -28,5 +29,15 @@ struct Token {
 
   bool isPunctuation(char c) const { return kind == Kind::punctuation && text.size() == 1 && text[0] == c; }
 };
+
+// Digits only: the syntax of the length N of a list N( ... ) or N{v} (Parser), which the
+// writer must therefore mark on a list written right after such a number (DictionaryWriter).
+inline bool unsignedIntegerText(std::string_view s)
+{
+  if (s.empty()) return false;
+  for (char c : s)
+    if (c < '0' || c > '9') return false;
+  return true;
+}
 
 }  // namespace gcsph::core

@@ -105,15 +105,6 @@ Eigen::Vector3d DemStepper::angularRate(std::size_t i, const Eigen::Matrix3d& R,
   return inertiaInverse_[i] * (R.transpose() * M - W.cross(b.inertiaBody * W));
 }
 
-// The part of angularRate linear in M (a change of the moment by dM).
-Eigen::Vector3d DemStepper::momentRate(std::size_t i, const Eigen::Matrix3d& R, const Eigen::Vector3d& dM) const
-{
-  const DemBody& b = scene_.bodies[i];
-  if (isPlanar(b.planeNormal))
-    return R.transpose() * planarAngularAcceleration(b.planeNormal, R, b.inertiaBody, dM);
-  return inertiaInverse_[i] * (R.transpose() * dM);
-}
-
 DemStepper::DemStepper(DemScene scene) : scene_(std::move(scene))
 {
   const std::size_t n = scene_.bodies.size();
@@ -456,7 +447,9 @@ std::vector<DemLoad> DemStepper::advance(DemState& state, double dt, const std::
       // The velocities at the new positions, for the dashpots: v^{1/2} + h/2 a(t + 3h/4),
       // the contact's rate extrapolated linearly from the last two evaluations.
       const Eigen::Vector3d aAhead = a + inPlane(b.planeNormal, extrapolate * (now.force - before.force) / b.mass);
-      const Eigen::Vector3d WdotAhead = Wdot + extrapolate * momentRate(i, R, now.moment - before.moment);
+      // (the rate's change with the moment: angularRate at W = 0, linear in M)
+      const Eigen::Vector3d WdotAhead =
+          Wdot + extrapolate * angularRate(i, R, Eigen::Vector3d::Zero(), now.moment - before.moment);
       velocity_[i] = s.velocity + 0.5 * h * aAhead;
       angularVelocity_[i] = s.orientation.toRotationMatrix() * (halfW[i] + 0.5 * h * WdotAhead);
     }

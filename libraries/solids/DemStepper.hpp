@@ -179,10 +179,9 @@ private:
 
   // The normal law of a contact between `first` (body, or -1 - wall) and body `second`.
   NormalLaw normalLaw(int first, int second) const;
-  // dW/dt of body i under the world moment M ((35), or planar), and its part linear in M.
+  // dW/dt of body i under the world moment M ((35), or planar).
   Eigen::Vector3d angularRate(std::size_t i, const Eigen::Matrix3d& R, const Eigen::Vector3d& W,
                               const Eigen::Vector3d& M) const;
-  Eigen::Vector3d momentRate(std::size_t i, const Eigen::Matrix3d& R, const Eigen::Vector3d& dM) const;
 
   DemScene scene_;
   std::vector<Eigen::Matrix3d> inertiaInverse_;

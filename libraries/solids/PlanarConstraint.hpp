@@ -8,7 +8,7 @@
 //   (n . I_w n) d omega/dt = n . M,   I_w = R I R^T (the world-frame inertia),
 // exact for any inertia (the gyroscopic term n . (w x I_w w) vanishes for w along n). Why:
 // with the ends of such a body on the symmetry planes nothing may move it along n or tilt it,
-// but its explicit coupling (25) feeds round-off back into the tilt, which grew from 1e-9 to
+// but its explicit coupling (25) feeds round-off back into the tilt, which grew from 2e-9 to
 // 5e-3 in the dkt tutorial's first 0.03 s on the GPU (float) and ended the run (its README).
 // A zero n is no constraint.
 #include <Eigen/Core>
@@ -21,12 +21,6 @@ inline bool isPlanar(const Eigen::Vector3d& n) { return n.squaredNorm() > 0.0; }
 inline Eigen::Vector3d inPlane(const Eigen::Vector3d& n, const Eigen::Vector3d& v)
 {
   return isPlanar(n) ? Eigen::Vector3d(v - n * n.dot(v)) : v;
-}
-
-// An angular velocity about n (unchanged without a constraint).
-inline Eigen::Vector3d aboutNormal(const Eigen::Vector3d& n, const Eigen::Vector3d& w)
-{
-  return isPlanar(n) ? Eigen::Vector3d(n * n.dot(w)) : w;
 }
 
 // d w / dt (world frame) of a planar body under the moment M (world frame): n (n . M) / (n . I_w n),

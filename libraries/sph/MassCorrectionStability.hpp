@@ -14,8 +14,8 @@
 //   N = Gamma (cs dt / delta0)^2  <=  2 / (kappa delta0^2)    (0.50 at R = 3 delta0, 0.33 at 2.4).
 // Measured (tests/stability/RESULTS.md, 2026-12-17, the cavity at delta0 = 0.1 and 0.05, CPU):
 // the fluid particle in the corner under the lid's downstream end goes first, at N between
-// 0.298 and 0.31 for R = 3 (0.61 of the lattice's bound) and between 0.23 and 0.26 for R = 2.4
-// (0.75 of it), whatever cs, the courant factor and delta0 (the one-sided support there
+// 0.298 and 0.31 for R = 3 (0.60-0.62 of the lattice's bound) and between 0.23 and 0.26 for
+// R = 2.4 (0.72-0.81 of it), whatever cs, the courant factor and delta0 (the one-sided support there
 // strengthens L1 through Bhat). gcsphSolve logs N and warns above massCorrectionWarnFraction
 // of the lattice's bound.
 #include "sph/KernelConcept.hpp"
@@ -23,10 +23,12 @@
 
 #include <array>
 #include <cmath>
+#include <numbers>
 
 namespace gcsph::sph {
 
-// The fraction of the lattice's bound above which gcsphSolve warns (the measured 0.61).
+// The fraction of the lattice's bound above which gcsphSolve warns (measured: 0.60-0.62 at
+// R = 3 delta0, the lower of the two supports' fractions).
 inline constexpr double massCorrectionWarnFraction = 0.6;
 
 // s1(k) and s2(k) above, times delta0^2 (dimensionless); k in 1/m.
@@ -69,7 +71,7 @@ MassCorrectionSymbol massCorrectionSymbol(const K& kernel, double delta0, const 
 // kappa delta0^2: the checkerboard's rate, the largest of -(s1 - s2) delta0^2.
 template <SphKernel K> double massCorrectionCheckerboardRate(const K& kernel, double delta0)
 {
-  const double pi = quinticPi / delta0;
+  const double pi = std::numbers::pi / delta0;
   return -massCorrectionSymbol(kernel, delta0, {pi, pi, pi}).rate();
 }
 

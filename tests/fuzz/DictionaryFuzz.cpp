@@ -8,23 +8,8 @@
 #include <cstdint>
 #include <cstdlib>
 #include <string_view>
-#include <vector>
 
 namespace {
-
-// Values in a dictionary, nested lists and sub-dictionaries included.
-std::size_t countItems(const std::vector<gcsph::core::DictionaryItem>& items)
-{
-  std::size_t n = items.size();
-  for (const auto& i : items) n += countItems(i.list);
-  return n;
-}
-std::size_t countItems(const gcsph::core::Dictionary& d)
-{
-  std::size_t n = 0;
-  for (const auto& e : d.entries()) n += e.isDict() ? countItems(*e.dict) : countItems(e.value);
-  return n;
-}
 
 // The round trip of a dictionary expanded to millions of values (N{v} up to the parser's
 // limit) takes seconds and gigabytes under the sanitizers and adds nothing the small ones do
@@ -39,7 +24,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     // No include folder: untrusted text never opens files.
     const gcsph::core::Dictionary d = gcsph::core::Dictionary::parse(text, "fuzz");
-    if (countItems(d) > roundTripLimit) return 0;
+    if (gcsph::core::countValues(d) > roundTripLimit) return 0;
     const gcsph::core::Dictionary back = gcsph::core::Dictionary::parse(d.toString(), "written");
     if (!(back == d)) std::abort();  // the writer must round-trip what the reader reads
     for (const auto& k : d.keys()) {

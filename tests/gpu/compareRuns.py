@@ -31,7 +31,8 @@ def pairing(xa, xb):
     dist2 = lambda p, q: sum((u - v) ** 2 for u, v in zip(p, q))
     pair = []
     for i, p in enumerate(xa):
-        if dist2(p, xb[i]) == 0.0:  # the same index (most particles)
+        if dist2(p, xb[i]) == 0.0:  # the same index (on one back-end against itself; across
+            # back-ends in float 782 of the quick cavity's 800 fluid particles move, H200)
             pair.append(i)
             continue
         pair.append(min(range(len(xb)), key=lambda j: dist2(p, xb[j])))

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cmath>
+#include <numbers>
 
 namespace {
 
@@ -52,12 +53,12 @@ TEST(MassCorrectionStability, TheCheckerboardIsTheFastestMode)
     for (int a = 0; a <= 8; ++a)
       for (int b = 0; b <= 8; ++b)
         for (int c = 0; c <= 8; ++c) {
-          const double step = gcsph::sph::quinticPi / (8 * delta0);
+          const double step = std::numbers::pi / (8 * delta0);
           worst = std::max(worst, -massCorrectionSymbol(kernel, delta0, {a * step, b * step, c * step}).rate());
         }
     EXPECT_NEAR(worst, checker, 1e-12 * checker) << "support " << support;
     // The checkerboard is invisible to the wide Laplacian (sin(k.r_j) = 0 on the lattice).
-    const double pi = gcsph::sph::quinticPi / delta0;
+    const double pi = std::numbers::pi / delta0;
     EXPECT_LT(std::abs(massCorrectionSymbol(kernel, delta0, {pi, pi, pi}).wide), 1e-20);
   }
 }
@@ -75,8 +76,6 @@ TEST(MassCorrectionStability, TheLatticeBoundOfTheQuinticKernel)
   EXPECT_NEAR(atSpacing(2.4, 0.05), 0.32272, 2e-4);
   EXPECT_NEAR(atSpacing(3, 1e-4) / atSpacing(3, 0.05), 1.0, 1e-10);
   EXPECT_NEAR(atSpacing(2.4, 2.5e-4) / atSpacing(2.4, 0.1), 1.0, 1e-10);
-  EXPECT_GT(atSpacing(3, 0.05), 0.30);
-  EXPECT_GT(atSpacing(2.4, 0.05), 0.25);
 }
 
 TEST(MassCorrectionStability, TheNumberAndTheWarning)
