@@ -5,10 +5,12 @@
 
 #include "core/Error.hpp"
 #include "solids/ContactState.hpp"
+#include "solids/CoveredSymmetryParticles.hpp"
 #include "solids/SolidSurfaceGuard.hpp"
 #include "solids/SolidSurfaceKinematics.hpp"
 #include "solids/SurfaceTraction.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <string>
 
@@ -84,6 +86,12 @@ CoupledSolver<Real>::CoupledSolver(const parallel::Exec& exec, const sph::FluidS
   checkBodyIds(exec, c.kind, c.bodyId, static_cast<Index>(bodies_.size()));
   surfaceCounts_ = countSurfaceParticles(fluid_.store(), bodies_);
   fluid_.useWallAcceleration();
+  {
+    const std::vector<ParticleKind> kind = fluid_.store().kind().toHost();
+    coverSymmetry_ = std::find(kind.begin(), kind.end(), ParticleKind::symmetry) != kind.end();
+  }
+  if (coverSymmetry_)
+    fluid_.useCoveredMask();
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
     loads_[b].gravityForce = weightAndBuoyancy(bodies_[b], buoyancyDensity_, gravity_);
     accelerations_.push_back(bodyAcceleration(bodies_[b], bodies_[b].state, loads_[b], time));
@@ -163,6 +171,17 @@ template <class Real> void CoupledSolver<Real>::placeSurface()
       SolidSurfaceOutputs<Real>{v.position, v.normal, v.velocity, fluid_.wallAcceleration()}, fluid_.box());
 }
 
+template <class Real> void CoupledSolver<Real>::markCovered()
+{
+  if (!coverSymmetry_)
+    return;
+  fluid_.markStage("solids: covered symmetry particles");
+  const auto c = fluid_.store().cview();
+  const auto v = fluid_.fields();
+  markCoveredSymmetryParticles<Real>(fluid_.exec(), fluid_.neighbours(), CoveredSymmetryInputs<Real>{c.kind, c.normal},
+                                     CoveredSymmetryOutputs<Real>{fluid_.coveredMask(), v.p, v.rho, v.velocity});
+}
+
 template <class Real> void CoupledSolver<Real>::step(double t)
 {
   const double dt = fluid_.settings().dt;
@@ -171,6 +190,7 @@ template <class Real> void CoupledSolver<Real>::step(double t)
   table_.upload(bodies_, accelerations_);
   placeSurface(); // x^n, n^n, u^n and the last acceleration, in the sorted order
   fluid_.buildNeighbours();
+  markCovered(); // at x^n: left out of the step's sums
 
   fluid_.evaluateRates(); // F(f^n)
   std::vector<BodyLoads> first = measure();
@@ -237,6 +257,7 @@ template <class Real> void CoupledSolver<Real>::measureLoads(double t)
   table_.upload(bodies_, accelerations_);
   placeSurface();
   fluid_.buildNeighbours();
+  markCovered();
   fluid_.evaluateRates();
   loads_ = measure();
   for (std::size_t b = 0; b < bodies_.size(); ++b)

@@ -11,7 +11,9 @@
 //      fluid solver's wall-acceleration array. Recomputed after the sort because that array
 //      is not a field of the store (the sort does not carry it); x and n come out as they
 //      were (the same function of the same state);
-//   3. the neighbour list of the step, f^n of the fluid saved;
+//   3. the neighbour list of the step, f^n of the fluid saved; with symmetry particles in
+//      the case, those a body covers marked in the fluid solver's covered mask and given
+//      their body surface's values (CoveredSymmetryParticles.hpp; left out of the step's sums);
 //   4. stage 1: the fluid's rates F(f^n) ((25) with the surface acceleration), the loads
 //      L^n: (31)-(32) from the surface particles (HydrodynamicLoads) plus (28), then
 //      predictBody (20) -> f*_b; solidSurfaceKinematics at f*_b (u*, the acceleration
@@ -179,6 +181,7 @@ private:
   // contact force and moment into them.
   void addContact(DemState& state, std::vector<BodyLoads>& loads, double dt);
   void placeSurface(); // solidSurfaceKinematics from table_
+  void markCovered();  // the covered symmetry particles (CoveredSymmetryParticles.hpp), if any can be
 
   sph::FluidSolver<Real> fluid_;
   std::vector<RigidBody> bodies_;
@@ -194,6 +197,7 @@ private:
   parallel::DeviceArray<std::int32_t> guardScratch_;
   parallel::Workspace ws_;
   long long bodyGuardInterventions_ = 0;
+  bool coverSymmetry_ = false; // the store has symmetry particles: the fluid's covered mask is in use
   std::optional<DemStepper> dem_;
   DemState demState_;
   std::vector<DemLoad> held_;

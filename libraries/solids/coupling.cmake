@@ -4,3 +4,5 @@
 list(APPEND GCSPH_SOLIDS_SOURCES ${CMAKE_CURRENT_LIST_DIR}/CoupledSolver.cpp
   ${CMAKE_CURRENT_LIST_DIR}/SolidsSeriesRows.cpp)
 list(APPEND GCSPH_SOLIDS_KERNEL_SOURCES ${CMAKE_CURRENT_LIST_DIR}/SolidSurfaceGuard.cpp)
+# Symmetry-layer particles a body covers: marked per step, left out of the fluid's sums.
+list(APPEND GCSPH_SOLIDS_KERNEL_SOURCES ${CMAKE_CURRENT_LIST_DIR}/CoveredSymmetryParticles.cpp)

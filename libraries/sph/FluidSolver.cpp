@@ -27,10 +27,15 @@ namespace {
 
 using particles::ParticleKind;
 
+// V = m / rho; 0 for a covered symmetry particle (covered: empty, or 1 where covered).
 template <class Real> struct VolumeKernel {
   parallel::Span<const Real> mass, rho;
+  parallel::Span<const std::int32_t> covered;
   parallel::Span<Real> volume;
-  GCSPH_HD void operator()(Index i) const { volume[i] = mass[i] / rho[i]; }
+  GCSPH_HD void operator()(Index i) const
+  {
+    volume[i] = covered.size() > 0 && covered[i] != 0 ? Real(0) : mass[i] / rho[i];
+  }
 };
 
 struct FluidFirstKey {
@@ -70,6 +75,18 @@ template <class Real> struct FluidSpeed {
 struct CountInt {
   parallel::Span<const std::int32_t> v;
   GCSPH_HD Index operator()(Index i) const { return v[i]; }
+};
+
+// Particles whose flags have `bit` set (bit 0: any non-zero value), covered ones left out.
+struct CountUncoveredFlag {
+  parallel::Span<const std::int32_t> flags, covered;
+  std::int32_t bit;
+  GCSPH_HD Index operator()(Index i) const
+  {
+    if (covered.size() > 0 && covered[i] != 0)
+      return 0;
+    return (bit == 0 ? flags[i] != 0 : (flags[i] & bit) != 0) ? 1 : 0;
+  }
 };
 
 // Over the fluid particles (the store is in cell order, fluid and boundary mixed): a
@@ -141,12 +158,17 @@ template <class Real> struct Severity {
 // Boundary particles: 2 where p from (25)/(27) is at or below the tensile limit of (4)
 // (EquationOfState::tensileLimit), where the inverse of (4) clamps rho to 0; 0 otherwise
 // (and for fluid particles).
+// A covered symmetry particle (covered: empty or 1 where covered) is never flagged: it is
+// in no sum, its values are its body surface's.
 template <class Real> struct BoundaryCavitation {
   parallel::Span<const ParticleKind> kind;
   parallel::Span<const Real> p;
+  parallel::Span<const std::int32_t> covered;
   double pMin;
   GCSPH_HD double operator()(Index i) const
   {
+    if (covered.size() > 0 && covered[i] != 0)
+      return 0.0;
     return kind[i] != ParticleKind::fluid && static_cast<double>(p[i]) <= pMin ? 2.0 : 0.0;
   }
 };
@@ -269,7 +291,7 @@ template <class Real> template <class NV> void FluidSolver<Real>::evaluateRatesO
   const OperatorFields<Real> fields{volume_.cview(), b_.cview(), bhat_.cview()};
   if (buildCorrections) {
     timer_.mark("volume");
-    parallel::parallelFor(exec_, n, VolumeKernel<Real>{c.mass, c.rho, volume_.view()});
+    parallel::parallelFor(exec_, n, VolumeKernel<Real>{c.mass, c.rho, covered_.cview(), volume_.view()});
   }
   if (buildCorrections && settings_.velocityInCorrectionPass) {
     timer_.mark("correction B, Bhat (10)-(11) + grad u, lap u");
@@ -294,7 +316,7 @@ template <class Real> template <class NV> void FluidSolver<Real>::evaluateRatesO
   boundaryValues<Real>(exec_, kernel_, nv, volume_.cview(),
                        WallPressureInputs<Real>{c.kind, c.normal, c.rho, c.p, lapU_.cview(), wallAccel_.cview(), nu, g,
                                                 minEigenRatioB, settings_.wallViscousTerm},
-                       SymmetryBoundaryInputs<Real>{c.kind, c.normal, c.p, c.velocity, minEigenRatioB, c.rho, g}, all,
+                       SymmetryBoundaryInputs<Real>{c.kind, c.normal, c.p, c.velocity, minEigenRatioB, c.rho, g, covered_.cview()}, all,
                        WallPressureOutput<Real>{pNew_.view(), boundaryFellBack_.view()},
                        SymmetryBoundaryOutput<Real>{pNew_.view(), uNew_.view(), boundaryFellBack_.view()});
   timer_.mark("boundary apply, count");
@@ -320,6 +342,12 @@ template <class Real> void FluidSolver<Real>::useWallAcceleration()
 {
   wallAccel_ = Array<Vec3<Real>>(exec_.backend, store_.size());
   wallAccel_.zero();
+}
+
+template <class Real> void FluidSolver<Real>::useCoveredMask()
+{
+  covered_ = Array<std::int32_t>(exec_.backend, store_.size());
+  covered_.zero();
 }
 
 template <class Real> void FluidSolver<Real>::step()
@@ -458,19 +486,21 @@ template <class Real> std::optional<FluidSolverInstability> FluidSolver<Real>::c
   const double pMin = static_cast<double>(eos_.tensileLimit());
   const Severity<Real> sev{c.kind, c.rho, c.p, c.velocity, c.position, 1.0 / settings_.rho0,
                            1.0 / settings_.densityLimit, 1.0 / settings_.cs};
-  const BoundaryCavitation<Real> cavitation{c.kind, c.p, pMin};
+  const BoundaryCavitation<Real> cavitation{c.kind, c.p, covered_.cview(), pMin};
   if (!(parallel::reduceMax<double>(exec_, n, StabilityMeasure<Real>{sev, cavitation}, ws_) > 1.0))
     return std::nullopt;
   // Find the cause on the host (rare: the run is about to stop).
   const Store host(store_, parallel::Backend::cpu);
   const auto h = host.cview();
-  // The boundary particle of lowest pressure (NaN aside): it cavitates if any does.
+  const std::vector<std::int32_t> hostCovered = covered_.toHost();
+  const parallel::Span<const std::int32_t> hc{hostCovered.data(), static_cast<Index>(hostCovered.size())};
+  // The boundary particle of lowest pressure (NaN and covered ones aside): it cavitates if any does.
   Index lowest = -1;
   for (Index i = 0; i < n; ++i)
     if (h.kind[i] != ParticleKind::fluid && !std::isnan(static_cast<double>(h.p[i])) &&
-        (lowest < 0 || h.p[i] < h.p[lowest]))
+        !(hc.size() > 0 && hc[i] != 0) && (lowest < 0 || h.p[i] < h.p[lowest]))
       lowest = i;
-  if (lowest >= 0 && BoundaryCavitation<Real>{h.kind, h.p, pMin}(lowest) > 1.0) {
+  if (lowest >= 0 && BoundaryCavitation<Real>{h.kind, h.p, hc, pMin}(lowest) > 1.0) {
     const Index wi = lowest;
     FluidSolverInstability r;
     r.reason = "cavitation";
@@ -536,10 +566,13 @@ template <class Real> FluidSolverDiagnostics FluidSolver<Real>::diagnostics()
   }
   // The fallbacks of the last evaluation of F, counted from its flags now (not at every
   // stage: no host round trip there).
-  const CorrectionFallbacks f = countCorrectionFallbacks(exec_, flags_.cview(), ParticleRange::all(n), ws_);
-  d.fallbacksB = f.b;
-  d.fallbacksBhat = f.bhat;
-  d.boundaryFallbacks = parallel::reduceSum<Index>(exec_, n, CountInt{boundaryFellBack_.cview()}, ws_);
+  // Covered symmetry particles are in no sum: their own corrections do not count.
+  const auto cov = covered_.cview();
+  d.fallbacksB = parallel::reduceSum<Index>(exec_, n, CountUncoveredFlag{flags_.cview(), cov, fallbackFlagB}, ws_);
+  d.fallbacksBhat = parallel::reduceSum<Index>(exec_, n, CountUncoveredFlag{flags_.cview(), cov, fallbackFlagBhat}, ws_);
+  d.boundaryFallbacks = parallel::reduceSum<Index>(exec_, n, CountUncoveredFlag{boundaryFellBack_.cview(), cov, 0}, ws_);
+  if (cov.size() > 0)
+    d.coveredSymmetry = parallel::reduceSum<Index>(exec_, n, CountInt{cov}, ws_);
   // Each slot of intervened_ adds up the interventions of whatever particle sat there (the
   // array is not reordered with the store): their sum is the run's count.
   d.guardInterventions = parallel::reduceSum<long long>(exec_, n, CountInt{intervened_.cview()}, ws_);

@@ -101,6 +101,13 @@ public:
   // after every sortParticles(): it is not a field of the store and is not reordered.
   void useWallAcceleration();
   parallel::Span<Vec3<Real>> wallAcceleration() { return wallAccel_.view(); }
+  // The covered mask (solids/CoveredSymmetryParticles.hpp): 1 for a symmetry particle a
+  // body covers, one entry per particle in the store's order (size 0, nothing covered,
+  // until useCoveredMask()). The caller fills it after every sortParticles() and before the
+  // step's first evaluateRates(); a covered particle has V = 0 in every sum, keeps its
+  // values through (27), is no fallback and is not checked for cavitation.
+  void useCoveredMask();
+  parallel::Span<std::int32_t> coveredMask() { return covered_.view(); }
   // Starts a named stage of the profile (a string literal) for work done between phases.
   void markStage(const char* name) { timer_.mark(name); }
 
@@ -161,6 +168,7 @@ private:
   Array<Real> volume_, rho0_, drhodt_, pNew_, l1_;
   Array<Vec3<Real>> u0_, dudt_, lapU_, gradP_, accel_, uNew_, shift_;
   Array<Vec3<Real>> wallAccel_; // (du/dt) of (25); size 0 unless useWallAcceleration()
+  Array<std::int32_t> covered_;  // covered symmetry particles; size 0 unless useCoveredMask()
   Array<Mat3<Real>> gradU_;
   Array<SymTensor3<Real>> b_, bhat_;
   Array<std::int32_t> flags_, boundaryFellBack_, intervened_;

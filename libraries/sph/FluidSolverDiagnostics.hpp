@@ -18,6 +18,7 @@ struct FluidSolverDiagnostics {
   Index fallbacksB = 0;             // B fallbacks of the last correction pass (10)
   Index fallbacksBhat = 0;          // Bhat fallbacks of the last correction pass (11)
   Index boundaryFallbacks = 0;      // boundary particles whose (25)/(27) denominator fell back, last stage
+  Index coveredSymmetry = -1;       // symmetry particles a body covers, this step (-1: not tracked, no bodies)
   long long guardInterventions = 0; // since the solver was made
 };
 

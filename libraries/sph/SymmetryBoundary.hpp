@@ -12,7 +12,10 @@
 //
 // Symmetry particles a body covers (NUMERICS.md and the paper are silent): a body whose
 // end lies on the plane (tutorials/settlingCylinder's prism, tutorials/dkt's) covers layer
-// particles, which then see fluid only at the edge of their support, beside the body. (27)
+// particles. Those behind the nearest surface particle's plane are marked per step and left
+// out of every sum (solids/CoveredSymmetryParticles.hpp, the `covered` input: they keep their
+// values here). Before that mask, and still for a particle beside a body's edge, the layer
+// particles saw fluid only at the edge of their support, beside the body. (27)
 // there divides by a denominator that is a cancellation of a few distant terms: measured
 // between two such prisms touching, a particle under a prism's end with one fluid
 // particle entering its support (sum_j V_j W_ij = 0.003) had den / scale = 0.001, just
@@ -50,6 +53,9 @@ template <class Real> struct SymmetryBoundaryInputs {
   Real minEigenRatioB = Real(1e-3); // fallback of the fluid-side B (CorrectionSettings)
   parallel::Span<const Real> rho{};  // of every particle, for the Shepard form's g_t term; empty: no term
   Vec3<Real> gFluid{};               // the body force on the fluid (constant/g applyToFluid)
+  // 1 where a body covers the particle (solids/CoveredSymmetryParticles.hpp): it keeps its
+  // values and is no fallback; empty: none covered.
+  parallel::Span<const std::int32_t> covered{};
 };
 
 template <class Real> struct SymmetryBoundaryOutput {
@@ -104,6 +110,12 @@ template <class Real, SphKernel K> struct SymmetryBoundaryEvaluator {
   // p_i and u_i by (27) from the sums and the fluid-side moments (or the fallback).
   GCSPH_HD void finishSums(Index i, const Sums& s, const FluidSideMoments<Real>& side) const
   {
+    if (in.covered.size() > 0 && in.covered[i] != 0) { // in no sum: its body surface's values stay
+      out.p[i] = in.p[i];
+      out.u[i] = in.u[i];
+      out.fellBack[i] = 0;
+      return;
+    }
     const Vec3<Real> n = in.normal[i];
     const GradientCorrectionResult<Real> b = side.correction(in.minEigenRatioB);
     const Vec3<Real> bn = b.b * n;

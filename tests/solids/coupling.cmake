@@ -18,3 +18,8 @@ gcsph_add_test(solidsCoupledStepAllocationTest
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/CoupledStepAllocationTest.cpp ${CMAKE_CURRENT_LIST_DIR}/../common/HostAllocationCounter.cpp
   DEPENDS gcsph::solids gcsph::sph gcsph::geometry gcsph::particles gcsph::parallel gcsph::core)
 target_link_libraries(solidsCoupledStepAllocationTest PRIVATE ${CMAKE_DL_LIBS})
+# The symmetry-layer particles a body covers (a kernel of the library; this source only
+# launches it through the library's launcher, so it needs no nvcc): the square prism's section.
+gcsph_add_test(solidsCoveredSymmetryParticlesTest
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/CoveredSymmetryParticlesTest.cpp
+  DEPENDS gcsph::solids gcsph::sph gcsph::particles gcsph::parallel gcsph::core)

@@ -7,7 +7,7 @@
 // round-off; B and Bhat once per step move the run by under 1 % of its time-step error; the
 // kernels specialised on a box without periodic axes give the general
 // path's run bit for bit, and so do the two layouts of the neighbour list; a boundary pressure past the tensile limit of (4) stops the run naming that
-// particle.
+// particle; a symmetry particle in the covered mask is in no sum and keeps its values.
 #include "FluidStepTestSupport.hpp"
 #include "common/Backends.hpp"
 #include "sph/EquationOfState.hpp"
@@ -18,6 +18,8 @@
 #include <cmath>
 #include <cstring>
 #include <gtest/gtest.h>
+#include <optional>
+#include <vector>
 
 using namespace gcsph;
 
@@ -418,6 +420,97 @@ TEST_P(FluidStep, BoundaryPastTheCavitationLimitIsNamed)
   v.p[wall] = 0.99 * pMin; // above the limit: no stop
   sph::FluidSolver<double> solver(exec(), s, store);
   EXPECT_FALSE(solver.checkStability().has_value());
+}
+
+// The covered mask (FluidSolver::useCoveredMask, solids/CoveredSymmetryParticles.hpp): a
+// symmetry particle marked covered after the sort is in no sum of the step (V = 0) and
+// keeps its values through (27), so whatever it holds the fluid's step is bitwise the same;
+// unmarked, the same values change the fluid's step; a covered particle below the tensile
+// limit does not stop the run (an uncovered one does) and the diagnostics count it.
+TEST_P(FluidStep, ACoveredSymmetryParticleIsInNoSumAndKeepsItsValues)
+{
+  const double delta0 = 0.05;
+  const geometry::BoxDomain d = test::cavity({0.5, 0.5, 0.1});
+  sph::FluidSolverSettings s = test::cavitySettings(d, delta0);
+  const test::Store store = test::boxStore(d, delta0, s.rho0);
+  const double pMin = -s.rho0 * s.cs * s.cs / s.gamma;
+  const Vec3d uWild{300, -200, 0};
+  // One step by its phases; `mark`: the mask is in use and holds the chosen particle;
+  // `wild`: that particle holds pWild, uWild after the sort.
+  // `pWild`: its pressure then (the check before the step: `stop`).
+  const auto run = [&](bool mark, bool wild, double pWild, std::optional<sph::FluidSolverInstability>* stop = nullptr,
+                       sph::FluidSolverDiagnostics* diag = nullptr) {
+    sph::FluidSolver<double> solver(exec(), s, store);
+    if (mark)
+      solver.useCoveredMask();
+    solver.sortParticles();
+    solver.buildNeighbours();
+    // The symmetry particle of the upper z face nearest the middle of the face: fluid all round.
+    const test::Store h(solver.store(), parallel::Backend::cpu);
+    const auto c = h.cview();
+    Index k = -1;
+    const Vec3d mid{0.25, 0.25, 0.1};
+    for (Index i = 0; i < h.size(); ++i)
+      if (c.kind[i] == particles::ParticleKind::symmetry && c.normal[i].z < 0 &&
+          (k < 0 || norm(c.position[i] - mid) < norm(c.position[k] - mid)))
+        k = i;
+    EXPECT_GE(k, 0);
+    const parallel::Backend b = exec().backend, cpu = parallel::Backend::cpu;
+    if (mark) {
+      std::vector<std::int32_t> m(static_cast<std::size_t>(h.size()), 0);
+      m[static_cast<std::size_t>(k)] = 1;
+      parallel::copyBytes(b, solver.coveredMask().data(), cpu, m.data(), m.size() * sizeof(std::int32_t));
+    }
+    if (wild) {
+      auto f = solver.fields();
+      parallel::copyBytes(b, f.p.data() + k, cpu, &pWild, sizeof(double));
+      parallel::copyBytes(b, f.velocity.data() + k, cpu, &uWild, sizeof(Vec3d));
+    }
+    if (stop)
+      *stop = solver.checkStability();
+    solver.evaluateRates();
+    solver.predictorStage();
+    solver.evaluateRates();
+    solver.correctorStage();
+    solver.shiftParticles();
+    solver.guardBoxFaces();
+    solver.finishStep();
+    if (diag)
+      *diag = solver.diagnostics();
+    test::Store out(solver.store(), parallel::Backend::cpu);
+    if (mark && wild) { // kept through both evaluations
+      const auto o = out.cview();
+      EXPECT_EQ(o.p[k], pWild);
+      EXPECT_EQ(o.velocity[k], uWild);
+    }
+    return out;
+  };
+  const auto fluidState = [](const test::Store& st) {
+    const auto c = st.cview();
+    std::vector<double> v;
+    for (Index i = 0; i < st.size(); ++i)
+      if (c.kind[i] == particles::ParticleKind::fluid)
+        v.insert(v.end(), {c.position[i].x, c.position[i].y, c.position[i].z, c.velocity[i].x, c.velocity[i].y,
+                           c.velocity[i].z, c.rho[i], c.p[i]});
+    return v;
+  };
+  std::optional<sph::FluidSolverInstability> stop;
+  sph::FluidSolverDiagnostics diag;
+  const double pHigh = 3e4; // far from the fluid's, with a finite density by (4)
+  const std::vector<double> covered = fluidState(run(true, false, pHigh));
+  const std::vector<double> coveredWild = fluidState(run(true, true, pHigh, nullptr, &diag));
+  EXPECT_EQ(covered, coveredWild) << "a covered particle's values reached the fluid";
+  EXPECT_EQ(diag.coveredSymmetry, 1);
+  const std::vector<double> plain = fluidState(run(false, false, pHigh, nullptr, &diag));
+  EXPECT_EQ(diag.coveredSymmetry, -1) << "no mask: not tracked";
+  const std::vector<double> plainWild = fluidState(run(false, true, pHigh));
+  EXPECT_NE(plain, plainWild) << "the test's values must reach the fluid of an unmasked particle";
+  EXPECT_NE(plain, covered) << "leaving the particle out must change the step";
+  run(true, true, 1.01 * pMin, &stop);
+  EXPECT_FALSE(stop.has_value()) << "a covered particle was checked for cavitation";
+  run(false, true, 1.01 * pMin, &stop);
+  ASSERT_TRUE(stop.has_value()) << "the same particle uncovered must stop the run";
+  EXPECT_EQ(stop->reason, "cavitation");
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, FluidStep, ::testing::ValuesIn(test::allBackends()), test::backendParamName);

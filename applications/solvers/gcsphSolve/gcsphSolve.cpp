@@ -375,7 +375,10 @@ private:
         " m/s, rho/rho0 in [" + num(d.minDensityRatio, 8) + ", " + num(d.maxDensityRatio, 8) + "] (mean " +
         num(d.meanDensityRatio, 8) + "), fallbacks B " +
         std::to_string(d.fallbacksB) + " Bhat " + std::to_string(d.fallbacksBhat) + " boundary " +
-        std::to_string(d.boundaryFallbacks) + ", guard interventions " + std::to_string(d.guardInterventions) +
+        std::to_string(d.boundaryFallbacks) +
+        (d.coveredSymmetry >= 0 ? " (covered symmetry particles " + std::to_string(d.coveredSymmetry) + ")"
+                                : std::string()) +
+        ", guard interventions " + std::to_string(d.guardInterventions) +
         (coupled_ ? " (at bodies " + std::to_string(coupled_->bodyGuardInterventions()) + ")" : std::string()) +
         bodyLoads(bodies);
     std::ostringstream diag;
