@@ -190,7 +190,7 @@ template <class Real> void CoupledSolver<Real>::step(double t)
   table_.upload(bodies_, accelerations_);
   placeSurface(); // x^n, n^n, u^n and the last acceleration, in the sorted order
   fluid_.buildNeighbours();
-  markCovered(); // at x^n: left out of the step's sums
+  markCovered(); // at x^n: the solid's values in the step's sums
 
   fluid_.evaluateRates(); // F(f^n)
   std::vector<BodyLoads> first = measure();

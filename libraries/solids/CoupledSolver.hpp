@@ -13,7 +13,7 @@
 //      were (the same function of the same state);
 //   3. the neighbour list of the step, f^n of the fluid saved; with symmetry particles in
 //      the case, those a body covers marked in the fluid solver's covered mask and given
-//      their body surface's values (CoveredSymmetryParticles.hpp; left out of the step's sums);
+//      their body surface's values (CoveredSymmetryParticles.hpp: the solid's mirror in the sums);
 //   4. stage 1: the fluid's rates F(f^n) ((25) with the surface acceleration), the loads
 //      L^n: (31)-(32) from the surface particles (HydrodynamicLoads) plus (28), then
 //      predictBody (20) -> f*_b; solidSurfaceKinematics at f*_b (u*, the acceleration

@@ -2,12 +2,14 @@
 // Symmetry-layer particles a body covers (NUMERICS.md and the paper are silent). A body
 // whose end lies on a symmetry plane (tutorials/settlingCylinder's prism, tutorials/dkt's)
 // continues through the plane in the mirror image, so the layer particles inside its
-// section stand where the mirror image has solid: no particle of the fluid's sums belongs
-// there (the body's own interior holds none either). They are marked once per step, after
-// the sort, the surface kinematics at x^n and the neighbour list, and the solver leaves a
-// marked particle out of every sum of that step: its volume is 0 (so it adds nothing to
-// B, Bhat, the gradients, the Laplacians and (14)), (27) keeps its values, it is neither a
-// fallback nor checked for cavitation (sph::FluidSolver's covered mask).
+// section stand where the mirror image has solid. They are marked once per step, after the
+// sort, the surface kinematics at x^n and the neighbour list (sph::FluidSolver's covered
+// mask), and a marked particle stands for the solid there: it takes the values of its
+// nearest surface particle, which (27) does not overwrite, and it is neither a fallback nor
+// checked for cavitation (its pressure is that surface particle's, which is checked). It
+// stays in the fluid's sums with V = m / rho like any boundary particle: beyond the plane
+// it is the mirror of the solid next to the fluid, without which the fluid at the edge
+// where the body's side meets the plane has no boundary behind it.
 //
 // The test, per symmetry particle i: its NEAREST solidSurface neighbour j within the
 // support (the step's list), and i is covered where it lies behind j's tangent plane,
@@ -17,23 +19,27 @@
 // on a face the point is in front of (the samples are patch centres, delta0/2 from the
 // corner: the other face's sample is nearer). A symmetry particle with no surface particle
 // within the support is not covered: deep inside a large section it has no fluid
-// neighbour either, and keeps its values with (27)'s no-fluid fallback, as before.
+// neighbour and no fluid particle sees it; it keeps its values with (27)'s no-fluid
+// fallback, as before.
 //
-// A covered particle takes the values of that nearest surface particle: p_i = p_j, rho_i
-// = rho_j (the wall pressure (25) of the last stage and its density by (4)) and the body's
-// surface velocity (33) u_j with its component along the plane's normal n_i removed (the
-// plane's u . n = 0). Nobody reads them while it is covered; they are what it starts from
-// when the body moves off it (its values then come from (27) in the next evaluation, but
-// the step's grad^c u and lap^c u, computed before the boundary values, read its velocity
-// once): the body's own surface values, not those of the last time it was uncovered. They
-// are also what ParaView shows there.
+// The values: p_i = p_j, rho_i = rho_j (the wall pressure (25) of the last stage and its
+// density by (4)) and the body's surface velocity (33) u_j less its component along the
+// plane's normal n_i (the plane's u . n = 0): the solid's values at the nearest point of
+// its surface, as a dummy particle of a wall carries the wall's. They are also what the
+// particle starts from when the body moves off it (its values then come from (27) in the
+// next evaluation; the step's grad^c u and lap^c u, computed before the boundary values,
+// read its velocity once).
 //
-// Why not the Shepard means (SymmetryBoundary.hpp) for all of them: at a covered particle
-// a few fluid particles at the edge of its support, beyond the body's surface, give (27)
-// a badly conditioned extrapolation: tutorials/dkt on the GPU (float, delta0 2.5e-4,
-// 2026-12-17) stopped at 40.8 ms with p = -147 Pa (below the tensile limit -143 Pa of (4))
-// at a symmetry particle 0.07-0.1 mm inside the trailing prism's section, its fluid
-// neighbours all above -140 Pa; and the fluid beside the prism's ends summed those values.
+// Why (measured 2026-12-17): with (27) at those particles (and the Shepard means of
+// SymmetryBoundary.hpp where it was ill-conditioned), tutorials/dkt on the GPU (float,
+// delta0 2.5e-4) stopped at 40.8 ms with p = -147 Pa (below the tensile limit -143 Pa of
+// (4)) at a symmetry particle 0.07-0.1 mm inside the trailing prism's section, every fluid
+// particle above -140 Pa: (27) extrapolated from a few fluid particles at the edge of its
+// support. Left out of the sums instead (V = 0), the fluid at the edge of the prism's end
+// lost its boundary: a fluid particle there, shifted to 0.25 delta0 from the plane, reached
+// rho / rho0 = 1.35 at 20 ms on the GPU (dkt), and at 21 ms on the CPU in an 8 x 10 x 1 mm
+// slab with the two prisms (float); with the surface's values in the sums the same slab ran
+// its 40 ms with rho / rho0 within [0.9988, 1.0011].
 #include "parallel/Exec.hpp"
 #include "parallel/Index.hpp"
 #include "parallel/Macros.hpp"

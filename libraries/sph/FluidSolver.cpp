@@ -27,15 +27,10 @@ namespace {
 
 using particles::ParticleKind;
 
-// V = m / rho; 0 for a covered symmetry particle (covered: empty, or 1 where covered).
 template <class Real> struct VolumeKernel {
   parallel::Span<const Real> mass, rho;
-  parallel::Span<const std::int32_t> covered;
   parallel::Span<Real> volume;
-  GCSPH_HD void operator()(Index i) const
-  {
-    volume[i] = covered.size() > 0 && covered[i] != 0 ? Real(0) : mass[i] / rho[i];
-  }
+  GCSPH_HD void operator()(Index i) const { volume[i] = mass[i] / rho[i]; }
 };
 
 struct FluidFirstKey {
@@ -158,8 +153,8 @@ template <class Real> struct Severity {
 // Boundary particles: 2 where p from (25)/(27) is at or below the tensile limit of (4)
 // (EquationOfState::tensileLimit), where the inverse of (4) clamps rho to 0; 0 otherwise
 // (and for fluid particles).
-// A covered symmetry particle (covered: empty or 1 where covered) is never flagged: it is
-// in no sum, its values are its body surface's.
+// A covered symmetry particle (covered: empty or 1 where covered) is never flagged: its
+// values are its body surface's, whose particle is checked itself.
 template <class Real> struct BoundaryCavitation {
   parallel::Span<const ParticleKind> kind;
   parallel::Span<const Real> p;
@@ -291,7 +286,7 @@ template <class Real> template <class NV> void FluidSolver<Real>::evaluateRatesO
   const OperatorFields<Real> fields{volume_.cview(), b_.cview(), bhat_.cview()};
   if (buildCorrections) {
     timer_.mark("volume");
-    parallel::parallelFor(exec_, n, VolumeKernel<Real>{c.mass, c.rho, covered_.cview(), volume_.view()});
+    parallel::parallelFor(exec_, n, VolumeKernel<Real>{c.mass, c.rho, volume_.view()});
   }
   if (buildCorrections && settings_.velocityInCorrectionPass) {
     timer_.mark("correction B, Bhat (10)-(11) + grad u, lap u");
@@ -566,7 +561,8 @@ template <class Real> FluidSolverDiagnostics FluidSolver<Real>::diagnostics()
   }
   // The fallbacks of the last evaluation of F, counted from its flags now (not at every
   // stage: no host round trip there).
-  // Covered symmetry particles are in no sum: their own corrections do not count.
+  // Covered symmetry particles stand for the solid (their values are its surface's): their
+  // own corrections and (27) do not count.
   const auto cov = covered_.cview();
   d.fallbacksB = parallel::reduceSum<Index>(exec_, n, CountUncoveredFlag{flags_.cview(), cov, fallbackFlagB}, ws_);
   d.fallbacksBhat = parallel::reduceSum<Index>(exec_, n, CountUncoveredFlag{flags_.cview(), cov, fallbackFlagBhat}, ws_);

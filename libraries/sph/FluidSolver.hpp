@@ -103,9 +103,10 @@ public:
   parallel::Span<Vec3<Real>> wallAcceleration() { return wallAccel_.view(); }
   // The covered mask (solids/CoveredSymmetryParticles.hpp): 1 for a symmetry particle a
   // body covers, one entry per particle in the store's order (size 0, nothing covered,
-  // until useCoveredMask()). The caller fills it after every sortParticles() and before the
-  // step's first evaluateRates(); a covered particle has V = 0 in every sum, keeps its
-  // values through (27), is no fallback and is not checked for cavitation.
+  // until useCoveredMask()). The caller fills it (and the particles' values) after every
+  // sortParticles() and before the step's first evaluateRates(); a covered particle keeps
+  // its values through (27) (it stays in the sums), is no fallback and is not checked for
+  // cavitation.
   void useCoveredMask();
   parallel::Span<std::int32_t> coveredMask() { return covered_.view(); }
   // Starts a named stage of the profile (a string literal) for work done between phases.

@@ -12,9 +12,9 @@
 //
 // Symmetry particles a body covers (NUMERICS.md and the paper are silent): a body whose
 // end lies on the plane (tutorials/settlingCylinder's prism, tutorials/dkt's) covers layer
-// particles. Those behind the nearest surface particle's plane are marked per step and left
-// out of every sum (solids/CoveredSymmetryParticles.hpp, the `covered` input: they keep their
-// values here). Before that mask, and still for a particle beside a body's edge, the layer
+// particles. Those behind the nearest surface particle's plane are marked per step and carry
+// the body surface's values (solids/CoveredSymmetryParticles.hpp, the `covered` input: they
+// keep them here). Before that mask, and still for a particle beside a body's edge, the layer
 // particles saw fluid only at the edge of their support, beside the body. (27)
 // there divides by a denominator that is a cancellation of a few distant terms: measured
 // between two such prisms touching, a particle under a prism's end with one fluid

@@ -7,7 +7,7 @@
 // round-off; B and Bhat once per step move the run by under 1 % of its time-step error; the
 // kernels specialised on a box without periodic axes give the general
 // path's run bit for bit, and so do the two layouts of the neighbour list; a boundary pressure past the tensile limit of (4) stops the run naming that
-// particle; a symmetry particle in the covered mask is in no sum and keeps its values.
+// particle; a symmetry particle in the covered mask keeps its values, which enter the sums.
 #include "FluidStepTestSupport.hpp"
 #include "common/Backends.hpp"
 #include "sph/EquationOfState.hpp"
@@ -423,11 +423,11 @@ TEST_P(FluidStep, BoundaryPastTheCavitationLimitIsNamed)
 }
 
 // The covered mask (FluidSolver::useCoveredMask, solids/CoveredSymmetryParticles.hpp): a
-// symmetry particle marked covered after the sort is in no sum of the step (V = 0) and
-// keeps its values through (27), so whatever it holds the fluid's step is bitwise the same;
-// unmarked, the same values change the fluid's step; a covered particle below the tensile
-// limit does not stop the run (an uncovered one does) and the diagnostics count it.
-TEST_P(FluidStep, ACoveredSymmetryParticleIsInNoSumAndKeepsItsValues)
+// symmetry particle marked covered after the sort keeps the values its caller gave it
+// through both evaluations of (27) and carries them into the fluid's sums (other values,
+// another fluid step); a covered particle below the tensile limit does not stop the run
+// (an uncovered one does) and the diagnostics count it.
+TEST_P(FluidStep, ACoveredSymmetryParticleKeepsItsValuesInTheSums)
 {
   const double delta0 = 0.05;
   const geometry::BoxDomain d = test::cavity({0.5, 0.5, 0.1});
@@ -499,13 +499,11 @@ TEST_P(FluidStep, ACoveredSymmetryParticleIsInNoSumAndKeepsItsValues)
   const double pHigh = 3e4; // far from the fluid's, with a finite density by (4)
   const std::vector<double> covered = fluidState(run(true, false, pHigh));
   const std::vector<double> coveredWild = fluidState(run(true, true, pHigh, nullptr, &diag));
-  EXPECT_EQ(covered, coveredWild) << "a covered particle's values reached the fluid";
+  EXPECT_NE(covered, coveredWild) << "a covered particle's values must enter the fluid's sums";
   EXPECT_EQ(diag.coveredSymmetry, 1);
   const std::vector<double> plain = fluidState(run(false, false, pHigh, nullptr, &diag));
   EXPECT_EQ(diag.coveredSymmetry, -1) << "no mask: not tracked";
-  const std::vector<double> plainWild = fluidState(run(false, true, pHigh));
-  EXPECT_NE(plain, plainWild) << "the test's values must reach the fluid of an unmasked particle";
-  EXPECT_NE(plain, covered) << "leaving the particle out must change the step";
+  EXPECT_NE(plain, covered) << "(27) at the particle must give another step than its kept values";
   run(true, true, 1.01 * pMin, &stop);
   EXPECT_FALSE(stop.has_value()) << "a covered particle was checked for cavitation";
   run(false, true, 1.01 * pMin, &stop);
