@@ -468,13 +468,7 @@ TEST_P(FluidStep, ACoveredSymmetryParticleKeepsItsValuesInTheSums)
     }
     if (stop)
       *stop = solver.checkStability();
-    solver.evaluateRates();
-    solver.predictorStage();
-    solver.evaluateRates();
-    solver.correctorStage();
-    solver.shiftParticles();
-    solver.guardBoxFaces();
-    solver.finishStep();
+    test::stepFromRates(solver);
     if (diag)
       *diag = solver.diagnostics();
     test::Store out(solver.store(), parallel::Backend::cpu);

@@ -152,4 +152,18 @@ struct PreparedParticles {
   sph::OperatorFields<double> fields() const { return {volume.cview(), b.cview(), bhat.cview()}; }
 };
 
+// The phases of FluidSolver::step() after buildNeighbours() (a test that looks at or
+// changes the state in between calls sortParticles() and buildNeighbours() itself).
+// Templated so that this header needs no FluidSolver.hpp.
+template <class Solver> void stepFromRates(Solver& solver)
+{
+  solver.evaluateRates();
+  solver.predictorStage();
+  solver.evaluateRates();
+  solver.correctorStage();
+  solver.shiftParticles();
+  solver.guardBoxFaces();
+  solver.finishStep();
+}
+
 } // namespace gcsph::test

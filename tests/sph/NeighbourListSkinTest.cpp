@@ -93,13 +93,7 @@ void stepChecked(const parallel::Exec& exec, sph::FluidSolver<double>& solver, d
   solver.sortParticles();
   solver.buildNeighbours();
   expectExactNeighbours(exec, solver, R, step);
-  solver.evaluateRates();
-  solver.predictorStage();
-  solver.evaluateRates();
-  solver.correctorStage();
-  solver.shiftParticles();
-  solver.guardBoxFaces();
-  solver.finishStep();
+  test::stepFromRates(solver);
 }
 
 TEST_P(NeighbourListSkin, KeptOrRebuiltTheListHoldsExactlyTheNeighboursWithinR)
