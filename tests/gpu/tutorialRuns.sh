@@ -17,6 +17,7 @@
 # read one run; log.wall gets a line per call. -fresh starts over.
 # Usage: tests/gpu/tutorialRuns.sh [-limit S] [-fresh] run...
 #   run: dkt | multiParticle/spheres | multiParticle/rings | <tutorial> (Allrun with no arguments)
+#        | <tutorial>/-option (Allrun with that option, e.g. settlingCylinder/-coarse)
 set -uo pipefail
 limit=540; fresh=no
 while [ $# -gt 0 ]; do
@@ -64,11 +65,15 @@ for run in "$@"; do
     name=${run//\//_}
     args=""
     [ "$tutorial" != "$run" ] && args=${run#*/}
+    # The case folder: the sub-case named (multiParticle/spheres), or the tutorial's own
+    # folder for an Allrun option (settlingCylinder/-coarse).
+    caseDir=.
+    [ -n "$args" ] && [ "${args#-}" = "$args" ] && caseDir=$args
     copy=$work/$name
     mode=run
     # A copy whose case got past time 0 continues; one cut off before that starts over.
     if [ $fresh = no ] && [ -f "$copy/log.Allrun" ] &&
-        ls -d "$copy/${args:-.}"/[0-9]* 2> /dev/null | grep -qv '/0$'; then
+        ls -d "$copy/$caseDir"/[0-9]* 2> /dev/null | grep -qv '/0$'; then
         mode=resume
     else
         rm -rf "$copy" && cp -r "tutorials/$tutorial" "$copy"
@@ -89,7 +94,7 @@ for run in "$@"; do
         if [ $mode = run ]; then
             ( timeout "$limit" ./Allrun $args > log.Allrun 2>&1; echo "$? $(date +%s.%N)" > .allrunEnd ) &
         else
-            ( resume "./${args:-.}" "$limit"; echo "$? $(date +%s.%N)" > .allrunEnd ) &
+            ( resume "./$caseDir" "$limit"; echo "$? $(date +%s.%N)" > .allrunEnd ) &
         fi
         allrun=$!
         # Every 10 s a look, every 30 s the archive so far, in case the device call ends first.
