@@ -313,7 +313,8 @@ template <class Real> template <class NV> void FluidSolver<Real>::evaluateRatesO
                                                 minEigenRatioB, settings_.wallViscousTerm},
                        SymmetryBoundaryInputs<Real>{c.kind, c.normal, c.p, c.velocity, minEigenRatioB, c.rho, g, covered_.cview()}, all,
                        WallPressureOutput<Real>{pNew_.view(), boundaryFellBack_.view()},
-                       SymmetryBoundaryOutput<Real>{pNew_.view(), uNew_.view(), boundaryFellBack_.view()});
+                       SymmetryBoundaryOutput<Real>{pNew_.view(), uNew_.view(), boundaryFellBack_.view()},
+                       mirrorPlanes(c.position));
   timer_.mark("boundary apply, count");
   parallel::parallelFor(exec_, n,
                         ApplyBoundaryValues<Real>{c.kind, pNew_.cview(), uNew_.cview(), eos_, v.p, v.rho, v.velocity});
@@ -331,6 +332,22 @@ template <class Real> template <class NV> void FluidSolver<Real>::evaluateRatesO
                        all, drhodt_.view());
   timer_.mark("momentum (13)");
   parallel::parallelFor(exec_, n, MomentumRate<Real>{c.kind, accel_.cview(), lapU_.cview(), nu, g, dudt_.view()});
+}
+
+template <class Real>
+MirrorPlanes<Real> FluidSolver<Real>::mirrorPlanes(parallel::Span<const Vec3<Real>> positions) const
+{
+  MirrorPlanes<Real> m;
+  for (int f = 0; f < 6; ++f) {
+    if (!settings_.symmetryFace[static_cast<std::size_t>(f)])
+      continue;
+    const int a = f / 2;
+    m.axis[m.count] = a;
+    m.coordinate[m.count] = static_cast<Real>(f % 2 == 0 ? settings_.lower[a] : settings_.upper[a]);
+    ++m.count;
+  }
+  m.positions = positions;
+  return m;
 }
 
 template <class Real> void FluidSolver<Real>::useWallAcceleration()

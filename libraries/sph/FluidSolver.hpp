@@ -50,6 +50,7 @@
 #include "parallel/StageTimer.hpp"
 #include "parallel/Workspace.hpp"
 #include "particles/ParticleStore.hpp"
+#include "sph/BoundaryValues.hpp"
 #include "sph/CorrectionTensors.hpp"
 #include "sph/CsrNeighbourView.hpp"
 #include "sph/EquationOfState.hpp"
@@ -145,6 +146,8 @@ public:
 
 private:
   void partitionFluidFirst();
+  // The symmetry faces of the settings as the boundary values' mirror planes.
+  MirrorPlanes<Real> mirrorPlanes(parallel::Span<const Vec3<Real>> positions) const;
   template <class NV> void evaluateRatesOn(const NV& nv);
   template <class NV> void shiftParticlesOn(const NV& nv);
 

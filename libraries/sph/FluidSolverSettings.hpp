@@ -71,6 +71,10 @@ struct FluidSolverSettings {
   // Domain box: walls on the non-periodic axes (the guard), minimum image on periodic ones.
   Vec3d lower{}, upper{};
   std::array<bool, 3> periodic{false, false, false};
+  // The box faces that are symmetry planes (2 a: the lower face of axis a, 2 a + 1 the
+  // upper): the boundary values (25), (27) sum the fluid's mirror images across them
+  // (BoundaryValues.hpp). All false: no images.
+  std::array<bool, 6> symmetryFace{false, false, false, false, false, false};
   // Instability stop (NUMERICS.md, Diagnostics): |rho/rho0 - 1| above this, |u| > cs, NaN.
   double densityLimit = 0.1;
 };

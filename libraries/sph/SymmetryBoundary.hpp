@@ -91,19 +91,25 @@ template <class Real, SphKernel K> struct SymmetryBoundaryEvaluator {
   SymmetryBoundaryOutput<Real> out;
 
   GCSPH_HD static bool handles(particles::ParticleKind k) { return k == particles::ParticleKind::symmetry; }
-  // One fluid neighbour j (dw = dW/dr(r)).
-  GCSPH_HD void addFluidNeighbour(Sums& s, Index j, const Vec3<Real>& rij, Real r, Real dw) const
+  // One fluid neighbour j (dw = dW/dr(r)), or its mirror image across the symmetry planes
+  // normal to the axes of mirrorAxes (bit a: axis a; BoundaryValues.hpp; rij then to the
+  // image, u_j reflected).
+  GCSPH_HD void addFluidNeighbour(Sums& s, Index j, const Vec3<Real>& rij, Real r, Real dw, unsigned mirrorAxes = 0u) const
   {
     const Real vj = volumes[j];
     const Vec3<Real> g = (vj * dw / r) * rij;
+    Vec3<Real> uj = in.u[j];
+    for (int a = 0; a < 3; ++a)
+      if ((mirrorAxes & (1u << a)) != 0u)
+        uj[a] = -uj[a];
     s.sV += g;
     s.sP += in.p[j] * g;
-    s.sU.addOuter(g, in.u[j]);
+    s.sU.addOuter(g, uj);
     s.scale -= vj * dw;
     const Real vw = vj * kernel.w(r);
     s.w += vw;
     s.pw += vw * in.p[j];
-    s.uw += vw * in.u[j];
+    s.uw += vw * uj;
     if (in.rho.size() > 0)
       s.rw += (vw * in.rho[j]) * rij;
   }

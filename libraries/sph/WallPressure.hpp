@@ -102,8 +102,9 @@ template <class Real, SphKernel K> struct WallPressureEvaluator {
   {
     return k == particles::ParticleKind::wall || k == particles::ParticleKind::solidSurface;
   }
-  // One fluid neighbour j (dw = dW/dr(r)).
-  GCSPH_HD void addFluidNeighbour(Sums& s, Index j, const Vec3<Real>& rij, Real r, Real dw) const
+  // One fluid neighbour j (dw = dW/dr(r)), or its mirror image across the symmetry planes
+  // normal to the axes of mirrorAxes (bit a: axis a; rij then to the image; lap^c u_j reflected).
+  GCSPH_HD void addFluidNeighbour(Sums& s, Index j, const Vec3<Real>& rij, Real r, Real dw, unsigned mirrorAxes = 0u) const
   {
     const Real w = volumes[j] / in.rho[j];
     const Vec3<Real> gradW = (dw / r) * rij;
@@ -115,8 +116,13 @@ template <class Real, SphKernel K> struct WallPressureEvaluator {
     s.w += vw;
     s.rw += (vw * in.rho[j]) * rij;
     s.rn += vw * rij;
-    if (in.viscous == WallViscousTerm::fluidMean)
-      s.lap += vw * in.lapU[j];
+    if (in.viscous == WallViscousTerm::fluidMean) {
+      Vec3<Real> lap = in.lapU[j];
+      for (int a = 0; a < 3; ++a)
+        if ((mirrorAxes & (1u << a)) != 0u)
+          lap[a] = -lap[a];
+      s.lap += vw * lap;
+    }
   }
   // p_i by (25) from the sums and the fluid-side moments (or the fallback), written out.
   GCSPH_HD void finishSums(Index i, const Sums& s, const FluidSideMoments<Real>& side) const

@@ -80,6 +80,8 @@ inline sph::FluidSolverSettings solverSettings(const geometry::BoxDomain& domain
   s.upper = domain.max;
   for (int a = 0; a < 3; ++a)
     s.periodic[static_cast<std::size_t>(a)] = domain.periodic(a);
+  for (std::size_t f = 0; f < 6; ++f)
+    s.symmetryFace[f] = domain.faces[f].type == geometry::FaceCondition::symmetry;
   return s;
 }
 

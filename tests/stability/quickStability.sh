@@ -8,12 +8,13 @@
 #             drives the flow).
 #   stops:    a setting measured unstable (courant factor 0.6 without the mass correction)
 #             and adversarial scenes (adversarialScenes.sh: the lid at 10 x its speed, a body
-#             started at the speed of sound), and the cavity with one fluid layer between
-#             symmetry planes: each must stop with the instability message (step, time,
-#             particle), exit 1, before its last step, with no temporary folder left and a
-#             last time folder that gcsphCheckParticles reads back.
-#   contact:  two spheres touching at the start (adversarialScenes.sh bodiesInContact) run
-#             their steps cleanly.
+#             started at the speed of sound): each must stop with the instability message
+#             (step, time, particle), exit 1, before its last step, with no temporary
+#             folder left and a last time folder that gcsphCheckParticles reads back.
+#   runs:     two spheres touching at the start (adversarialScenes.sh bodiesInContact) and
+#             the cavity with one fluid layer between symmetry planes (it stopped with
+#             cavitation before the mirror images of sph/BoundaryValues.hpp) run their
+#             steps cleanly.
 # Usage: quickStability.sh <bin dir> <source dir>
 set -u
 bin=$1; src=$2
@@ -86,7 +87,16 @@ r=0
 check "bodiesInContact: two spheres touching at the start run 60 steps with contact ($(stabField "$rec" wall) s)" $r
 stabPrepare cavitySymmetry "$work/slab" 0.1 > /dev/null && stabFill cavitySymmetry "$work/slab" &&
     stabSetTarget "$work/slab" 50 5 && stabSolve "$work/slab" 60 cpu && stabClassify "$work/slab" > "$work/slab/record"
-expectStop "one fluid layer between symmetry planes" "$work/slab" cavitation
+# One fluid layer between symmetry planes: it stopped with cavitation at a wall particle
+# until the boundary values summed the fluid's mirror images across the planes
+# (sph/BoundaryValues.hpp, 2026-12-17); with them the walls see a column of the layer and
+# its images, and the slab runs its 50 steps.
+rec=$work/slab/record
+r=0
+[ "$(stabField "$rec" outcome)" = stable ] && [ "$(stabField "$rec" clean)" = yes ] &&
+    [ "$(stabField "$rec" stepEnd)" = "$(stabField "$rec" steps)" ] && [ "$(stabField "$rec" readBack)" = ok ] ||
+    { r=1; cat "$rec"; tail -n 5 "$work/slab/log.gcsphSolve"; }
+check "one fluid layer between symmetry planes runs its $(stabField "$rec" steps) steps ($(stabField "$rec" outcome), $(stabField "$rec" wall) s)" $r
 
 echo "quickStability: $(( $(date +%s) - start )) s"
 if [ $fails -ne 0 ]; then echo "$fails check(s) failed"; exit 1; fi

@@ -179,6 +179,8 @@ SolveControl readSolveControl(const CaseDictionaries& d)
   c.fluid.upper = c.domain.max;
   for (int a = 0; a < 3; ++a)
     c.fluid.periodic[static_cast<std::size_t>(a)] = c.domain.periodic(a);
+  for (std::size_t f = 0; f < 6; ++f)
+    c.fluid.symmetryFace[f] = c.domain.faces[f].type == geometry::FaceCondition::symmetry;
 
   if (c.autoDeltaT) {
     const double umax = s.get<double>("expectedMaxSpeed");
