@@ -230,7 +230,6 @@ ProbeValues mirrorCase(bool mirrorX, bool mirrorZ, const std::vector<int>& plane
 // not tell the two apart otherwise).
 TEST(BoundaryValues, MirrorImagesAcrossSymmetryPlanesEqualTheReflectedFluid)
 {
-  const double d = delta0;
   using K = particles::ParticleKind;
   const std::vector<std::pair<Vec3d, K>> probes = {
       {{0, 0, 0.3}, K::wall},              // the edge of the wall y = 0 and the plane x = 0
