@@ -39,7 +39,7 @@
 // lost its boundary: a fluid particle there, shifted to 0.25 delta0 from the plane, reached
 // rho / rho0 = 1.35 at 20 ms on the GPU (dkt), and at 21 ms on the CPU in an 8 x 10 x 1 mm
 // slab with the two prisms (float); with the surface's values in the sums the same slab ran
-// its 40 ms with rho / rho0 within [0.9988, 1.0011].
+// its 40 ms with rho / rho0 within [0.9986, 1.0011] (75 ms when continued: [0.9989, 1.0023]).
 #include "parallel/Exec.hpp"
 #include "parallel/Index.hpp"
 #include "parallel/Macros.hpp"
