@@ -78,7 +78,7 @@ struct CountUncoveredFlag {
   std::int32_t bit;
   GCSPH_HD Index operator()(Index i) const
   {
-    if (covered.size() > 0 && covered[i] != 0)
+    if (coveredAt(covered, i))
       return 0;
     return (bit == 0 ? flags[i] != 0 : (flags[i] & bit) != 0) ? 1 : 0;
   }
@@ -162,7 +162,7 @@ template <class Real> struct BoundaryCavitation {
   double pMin;
   GCSPH_HD double operator()(Index i) const
   {
-    if (covered.size() > 0 && covered[i] != 0)
+    if (coveredAt(covered, i))
       return 0.0;
     return kind[i] != ParticleKind::fluid && static_cast<double>(p[i]) <= pMin ? 2.0 : 0.0;
   }
@@ -510,7 +510,7 @@ template <class Real> std::optional<FluidSolverInstability> FluidSolver<Real>::c
   Index lowest = -1;
   for (Index i = 0; i < n; ++i)
     if (h.kind[i] != ParticleKind::fluid && !std::isnan(static_cast<double>(h.p[i])) &&
-        !(hc.size() > 0 && hc[i] != 0) && (lowest < 0 || h.p[i] < h.p[lowest]))
+        !coveredAt(hc, i) && (lowest < 0 || h.p[i] < h.p[lowest]))
       lowest = i;
   if (lowest >= 0 && BoundaryCavitation<Real>{h.kind, h.p, hc, pMin}(lowest) > 1.0) {
     const Index wi = lowest;

@@ -45,6 +45,13 @@
 
 namespace gcsph::sph {
 
+// Whether particle i is in a covered mask (solids/CoveredSymmetryParticles.hpp; an empty
+// mask: none is).
+GCSPH_HD inline bool coveredAt(parallel::Span<const std::int32_t> mask, Index i)
+{
+  return mask.size() > 0 && mask[i] != 0;
+}
+
 template <class Real> struct SymmetryBoundaryInputs {
   parallel::Span<const particles::ParticleKind> kind{};
   parallel::Span<const Vec3<Real>> normal{};
@@ -116,7 +123,7 @@ template <class Real, SphKernel K> struct SymmetryBoundaryEvaluator {
   // p_i and u_i by (27) from the sums and the fluid-side moments (or the fallback).
   GCSPH_HD void finishSums(Index i, const Sums& s, const FluidSideMoments<Real>& side) const
   {
-    if (in.covered.size() > 0 && in.covered[i] != 0) { // in no sum: its body surface's values stay
+    if (coveredAt(in.covered, i)) { // its body surface's values stay
       out.p[i] = in.p[i];
       out.u[i] = in.u[i];
       out.fellBack[i] = 0;
