@@ -16,7 +16,11 @@
 //   in units of beta |u|_max dt; removed there), nothing pushed particles that reached a
 //   wall back, and they piled up at the guard's clearance (delta0 = 0.025, t = 0.1 s).
 // - otherwise every neighbour within the support counts, boundary particles included.
-// Solid-surface particles are always counted as neighbours (bodies are not box faces).
+// Solid-surface particles are always counted as neighbours (bodies are not box faces), and
+// with mirrors their images too: a body through a symmetry plane continues beyond it, and
+// without its images the fluid beside it near the plane was shifted towards the plane
+// (ShiftingTest: 3.0 beta |u|_max dt along z beside a body's side; measured in
+// tutorials/settlingCylinder, solids/SymmetryPlaneImages.hpp).
 // Near a boundary (a boundary neighbour j whose plane, through x_j with normal n_j, lies
 // closer than `nearDistance` to x_i) the component of delta r_i along -n_j, i.e. INTO the
 // boundary, is limited so that x_i stays `keepOff` from that plane, or removed where it is
@@ -112,7 +116,7 @@ template <class Real, class NV> struct ShiftingDisplacement {
         return;
       if (r2 > Real(0) && r2 < r2max)
         add(rij, r2);
-      if (m.any && kj == particles::ParticleKind::fluid)
+      if (m.any && (kj == particles::ParticleKind::fluid || kj == particles::ParticleKind::solidSurface))
         addImages(m, rij, nv.positions[j], r2max, add);
     });
     if (m.any)

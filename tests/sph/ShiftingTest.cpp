@@ -35,7 +35,7 @@ parallel::DeviceArray<Vec3d> displacement(const test::PreparedParticles& pp, dou
 }
 
 // The reference for ShiftingDisplacement, by brute force: (17) over EVERY particle of the
-// store and every image of every fluid particle in every combination of the faces of the
+// store and every image of every fluid and solid-surface particle in every combination of the faces of the
 // non-periodic axes (one face per axis: none, lower or upper), with no neighbour list, no
 // near-face filter and no cell walk; then the limit at the near boundaries in ascending
 // index (the order of the list). Also the scale of the sum, factor rbar^2 sum 1/r^2, against
@@ -69,7 +69,7 @@ ReferenceShift bruteForceShift(const test::PreparedParticles& pp, Index i, doubl
     const bool boxFace = kk == ParticleKind::wall || kk == ParticleKind::symmetry;
     if (k != i && !(mirrorBox && boxFace))
       add(box.minimumImage(xi - c.position[k]));
-    if (!mirrorBox || kk != ParticleKind::fluid)
+    if (!mirrorBox || (kk != ParticleKind::fluid && kk != ParticleKind::solidSurface))
       continue;
     for (int combo = 1; combo < 27; ++combo) {
       Vec3d r = box.minimumImage(xi - c.position[k]);
@@ -348,4 +348,46 @@ TEST(Shifting, OneWalkOfTheListEqualsTheBruteForceSumOverAllImages)
         EXPECT_GT(cmp.atEdges, 100) << "the sets must probe edges and corners";
       }
     }
+}
+
+TEST(Shifting, SurfaceParticlesAreMirroredTooSoABodyThroughASymmetryPlaneGetsNoNormalShift)
+{
+  // A body's side spanning a slab between two symmetry planes (the settling cylinder's
+  // prism, tutorials/settlingCylinder): a column of solid-surface particles on the fill's
+  // lattice rows. The slab's lattice with its images is a fixed point along z only if the
+  // surface particles are mirrored as the fluid is: the fluid beside the column near a plane
+  // would otherwise see surface particles on its side of the plane and none beyond it, and
+  // be shifted towards the plane (measured there before: a 3-D motion grew from the planes
+  // beside the prism). Also the list walk against the brute force with surface particles.
+  geometry::BoxDomain slab = test::boxDomain({0, 0, 0}, {1, 1, 0.4}, geometry::FaceCondition::noSlip);
+  slab.faces[2].type = slab.faces[3].type = geometry::FaceCondition::periodic;
+  slab.faces[4].type = slab.faces[5].type = geometry::FaceCondition::symmetry;
+  test::Store s = test::boxStore(slab, delta0, 1000);
+  auto v = s.view();
+  Index surface = 0;
+  for (Index i = 0; i < s.size(); ++i)
+    if (v.kind[i] == particles::ParticleKind::fluid && v.position[i].x > 0.4 && v.position[i].x < 0.5) {
+      v.kind[i] = particles::ParticleKind::solidSurface; // off the lattice: the fluid feels it
+      v.normal[i] = Vec3d{-1, 0, 0};
+      v.position[i].x += 0.3 * delta0;
+      ++surface;
+    }
+  ASSERT_EQ(surface, 10 * 4) << "one column: 10 rows along y by 4 layers";
+  const sph::PeriodicBox<double> box = test::periodicBox(slab);
+  const test::PreparedParticles pp(std::move(s), box, delta0);
+  const double factor = 1e-5;
+  const auto shift = displacement(pp, factor, delta0, &box);
+  const auto c = pp.store.cview();
+  double worstZ = 0, largestX = 0;
+  for (Index i = 0; i < pp.store.size(); ++i) {
+    if (c.kind[i] != particles::ParticleKind::fluid)
+      continue;
+    worstZ = std::max(worstZ, std::abs(shift.view()[i].z) / factor);
+    largestX = std::max(largestX, std::abs(shift.view()[i].x) / factor);
+  }
+  std::printf("[shifting] surface column through the symmetry planes: max |d_z| %.2e, max |d_x| %.2e (units of "
+              "beta |u|max dt)\n", worstZ, largestX);
+  EXPECT_LT(worstZ, 1e-10) << "the images of the surface particles complete the lattice along z";
+  EXPECT_GT(largestX, 1e-3) << "the column, off the lattice, must shift its fluid neighbours";
+  EXPECT_LT(compareWithBruteForce(pp, factor, delta0, &box).worst, 1e-12);
 }
