@@ -71,13 +71,17 @@ wall=$((2 * (ny + 2) * (nz + 2) + 2 * nx * (nz + 2))); sym=$((2 * nx * ny))
 check "wall 2(ny+2)(nz+2) + 2 nx (nz+2) = $wall, symmetry 2 nx ny = $sym, solid $nSolid ($kinds)" $?
 paste <(entries "$b/kind") <(entries "$b/positions") <(entries "$b/n") <(entries "$b/dS") <(entries "$b/bodyId") |
     awk $vars "$sdist"'$1 == 3 {
-        if (abs(sd($2, $3, $4)) > 1e-12 || abs(sqrt($5^2 + $6^2 + $7^2) - 1) > 1e-12 || $9 != 0) ++bad
-        k = $4 / d - 0.5; if (abs(k - int(k + 0.5)) > 1e-9) ++offRow
-        area += $8; ++n; if (abs($7) > 1e-12) ++caps }
+        # The mirror images beyond the planes (dS = 0, solids/SymmetryPlaneImages.hpp): on the
+        # prism continued through the plane, within R = 3 delta0 of it.
+        img = $8 == 0; zz = img ? ($4 < 0 ? -$4 : 2 * B - $4) : $4
+        if (img && !(($4 < 0 && $4 > -3 * d) || ($4 > B && $4 < B + 3 * d))) ++bad
+        if (abs(sd($2, $3, zz)) > 1e-12 || abs(sqrt($5^2 + $6^2 + $7^2) - 1) > 1e-12 || $9 != 0) ++bad
+        k = $4 / d - 0.5; if (abs(k - int(k + (k < 0 ? -0.5 : 0.5))) > 1e-9) ++offRow
+        area += $8; if (img) ++images; else ++n; if (abs($7) > 1e-12) ++caps }
         END { exact = 12 * 2 * r * sin(pi / 12) * l
-              printf "  %d surface particles (%d on the ends), area %.12g, exact side area %.12g\n", n, caps, area, exact
-              exit bad > 0 || offRow > 0 || caps > 0 || n != 12 * 10 || abs(area / exact - 1) > 1e-9 }'
-check "120 surface particles on the prism's sides, unit normals, bodyId 0, rows at z = (k + 1/2) delta0, areas sum to the side area, none on the ends" $?
+              printf "  %d surface particles (%d on the ends) and %d images, area %.12g, exact side area %.12g\n", n, caps, images, area, exact
+              exit bad > 0 || offRow > 0 || caps > 0 || n != 12 * 10 || images != 2 * 12 * 3 || abs(area / exact - 1) > 1e-9 }'
+check "120 surface particles on the prism's sides and their 72 mirror images within R beyond the planes (dS 0), unit normals, bodyId 0, rows at z = (k + 1/2) delta0, areas sum to the side area, none on the ends" $?
 grep -q "volume 2.34375e-08 m^3" "$work/c/log.gcsphMeshSolids" &&
     grep -q "projected area 1.25e-05 m^2, characteristic length 0.0025 m" "$work/c/log.gcsphMeshSolids" &&
     grep -q "faces on symmetry planes, not sampled (the body continues through the plane): zMin 4.6875e-06 m^2, zMax 4.6875e-06 m^2" "$work/c/log.gcsphMeshSolids"

@@ -11,6 +11,7 @@
 #include "parallel/DeviceArray.hpp"
 #include "solids/BodyPlacementChecks.hpp"
 #include "solids/CoupledSolver.hpp"
+#include "solids/SymmetryPlaneImages.hpp"
 #include "sph/NeighbourSearch.hpp"
 #include "sph/QuinticKernel.hpp"
 #include "sph/WallPressure.hpp"
@@ -252,4 +253,62 @@ TEST(CoupledSolver, APrismSpanningASymmetrySlabSettlesStraightDown)
   EXPECT_LT(s.angularVelocity.norm() * o.radius, 1e-9 * u);
   EXPECT_LT(std::abs(s.position.z() - 0.5 * o.cellsZ * o.delta0), 1e-12 * o.delta0) << "the ends stay on the planes";
   EXPECT_EQ(solver.bodyGuardInterventions(), 0);
+}
+
+TEST(SymmetryPlaneImages, AreTheSidesSamplesWithinReachReflectedInEachPlaneWithNoArea)
+{
+  const test::PrismSlab o; // 4 layers: sample rows at z = 0.5, 1.5, 2.5, 3.5 delta0
+  const double depth = o.cellsZ * o.delta0;
+  const geometry::BoxDomain domain = test::slabDomain(o);
+  // The tutorials' prism: free, in the slab's plane (planarMotion along the planes' normal).
+  const auto withMotion = [&](const std::string& motion) {
+    std::ostringstream t;
+    t.precision(17);
+    t << "type prism; sides 12; radius " << o.radius << "; length " << depth << "; axis (0 0 1);";
+    return bodyText("shape { " + t.str() + " } position (" + std::to_string(0.5 * o.cellsX * o.delta0) + " " +
+                    std::to_string(0.5 * o.cellsY * o.delta0) + " " + std::to_string(0.5 * depth) + "); " + motion);
+  };
+  const solids::SolidsDict planar = withMotion("planarMotion (0 0 1);");
+  const solids::BodyDefinition& b = planar.bodies[0];
+  const solids::PlacedBody placed(b);
+  const solids::SymmetryPlaneSampling s =
+      solids::withoutSymmetryPlaneFaces(placed, b.shape->sampleSurface(o.delta0), domain);
+  ASSERT_EQ(s.kept.size(), std::size_t(12 * o.cellsZ));
+  // Within 1.2 delta0 of a plane: the row nearest each plane; within 3 delta0: three rows each.
+  for (const auto& [reach, rows] : {std::pair{1.2, 1}, std::pair{3.0, 3}}) {
+    const geometry::SurfaceSamples images = solids::symmetryPlaneImages(placed, b.body, s, domain, reach * o.delta0);
+    ASSERT_EQ(images.size(), std::size_t(2 * 12 * rows)) << "reach " << reach;
+    EXPECT_EQ(images.totalArea(), 0.0) << "images carry no load in (31)-(32)";
+    // Each image is a kept sample reflected in z = 0 or z = depth, its normal reflected too.
+    for (std::size_t i = 0; i < images.size(); ++i) {
+      const Vector3d x = placed.toWorld(Vector3d(images.position[i].x, images.position[i].y, images.position[i].z));
+      EXPECT_TRUE(x.z() < 0 || x.z() > depth) << "an image lies beyond a plane";
+      const double plane = x.z() < 0 ? 0.0 : depth;
+      bool found = false;
+      for (std::size_t k = 0; k < s.kept.size() && !found; ++k) {
+        const Vector3d y = placed.toWorld(Vector3d(s.kept.position[k].x, s.kept.position[k].y, s.kept.position[k].z));
+        const Vector3d reflected(y.x(), y.y(), 2 * plane - y.z());
+        found = (reflected - x).norm() < 1e-12 * o.delta0 && s.kept.normal[k].x == images.normal[i].x &&
+                s.kept.normal[k].y == images.normal[i].y && -s.kept.normal[k].z == images.normal[i].z;
+      }
+      EXPECT_TRUE(found) << "image " << i << " at z = " << x.z() << " reflects no kept sample";
+    }
+  }
+  // Only bodies whose motion keeps the reflection get images.
+  EXPECT_TRUE(solids::keepsMirrorImage(b.body, 2));
+  EXPECT_FALSE(solids::keepsMirrorImage(b.body, 0)) << "planar in z, mirrored in x: no";
+  for (const auto& [motion, expected] : {std::pair{std::string(""), false}, std::pair{std::string("motion fixed;"), true},
+                                         std::pair{std::string("planarMotion (1 0 0);"), false}}) {
+    const solids::SolidsDict d = withMotion(motion);
+    EXPECT_EQ(solids::symmetryPlaneImages(solids::PlacedBody(d.bodies[0]), d.bodies[0].body, s, domain, 3 * o.delta0)
+                  .size() > 0,
+              expected)
+        << "'" << motion << "'";
+  }
+  // No plane under the body, no images: the same prism between walls.
+  test::PrismSlab walls = o;
+  walls.symmetryZ = false;
+  const solids::SymmetryPlaneSampling w =
+      solids::withoutSymmetryPlaneFaces(placed, b.shape->sampleSurface(o.delta0), test::slabDomain(walls));
+  EXPECT_EQ(solids::symmetryPlaneImages(placed, b.body, w, test::slabDomain(walls), 3 * o.delta0).size(), 0u);
 }

@@ -26,6 +26,7 @@
 #include "core/Log.hpp"
 #include "core/TimeFolderWriter.hpp"
 #include "geometry/BoxDomainReader.hpp"
+#include "geometry/SupportRadius.hpp"
 #include "particles/CloudIO.hpp"
 #include "particles/ParticleStore.hpp"
 #include "solids/BodyPlacementChecks.hpp"
@@ -36,6 +37,7 @@
 #include "solids/SolidsDict.hpp"
 #include "solids/SolidsState.hpp"
 #include "solids/SymmetryPlaneFaces.hpp"
+#include "solids/SymmetryPlaneImages.hpp"
 #if defined(GCSPH_HAVE_VTK)
 #include "io/SurfaceVtp.hpp"
 #endif
@@ -61,7 +63,9 @@ std::string num(double v, int precision = 6)
 
 std::string vec(const Eigen::Vector3d& x)
 {
-  return "(" + num(x.x()) + " " + num(x.y()) + " " + num(x.z()) + ")";
+  std::string s = "(";  // appended, not "(" + ...: GCC 12 warns falsely (-Wrestrict) on that
+  s += num(x.x()) + " " + num(x.y()) + " " + num(x.z()) + ")";
+  return s;
 }
 
 Vec3d toVec3(const Eigen::Vector3d& x)
@@ -80,19 +84,25 @@ struct SurfaceParticles {
   std::vector<Index> count;        // per body
   std::vector<double> sampledArea;  // per body, sum of dS
   std::vector<solids::SymmetryPlaneSampling> onSymmetryPlanes; // per body: the faces left out
+  std::vector<Index> images;        // per body: mirror images across those planes (dS = 0)
 };
 
 SurfaceParticles sampleBodies(const solids::SolidsDict& solids, const geometry::BoxDomain& domain, double delta0,
-                              double rho0, double mass)
+                              double rho0, double mass, double reach)
 {
   // A face lying on a symmetry plane gets no particles: the body continues through the
-  // plane (solids/SymmetryPlaneFaces.hpp says why).
+  // plane (solids/SymmetryPlaneFaces.hpp says why); the samples within the support of such
+  // a plane get mirror images beyond it (solids/SymmetryPlaneImages.hpp).
   std::vector<geometry::SurfaceSamples> samples;
   SurfaceParticles out;
   Index total = 0;
   for (const auto& b : solids.bodies) {
-    solids::SymmetryPlaneSampling s =
-        solids::withoutSymmetryPlaneFaces(solids::PlacedBody(b), b.shape->sampleSurface(delta0), domain);
+    const solids::PlacedBody placed(b);
+    solids::SymmetryPlaneSampling s = solids::withoutSymmetryPlaneFaces(placed, b.shape->sampleSurface(delta0), domain);
+    const geometry::SurfaceSamples images = solids::symmetryPlaneImages(placed, b.body, s, domain, reach);
+    out.images.push_back(static_cast<Index>(images.size()));
+    for (std::size_t i = 0; i < images.size(); ++i)
+      s.kept.add(toEigen(images.position[i]), toEigen(images.normal[i]), images.area[i]);
     samples.push_back(std::move(s.kept));
     s.kept = {};
     out.onSymmetryPlanes.push_back(std::move(s));
@@ -186,8 +196,11 @@ int run(int argc, char* argv[])
   if (std::filesystem::exists(zero) && !cl.given("overwrite"))
     throw core::Error(zero.string() + " exists: gcsphMeshSolids does not replace it unless given -overwrite");
 
+  // The support radius R = support delta0 of system/sphSchemes (the solver's default 3 where
+  // the case has none): the reach of the mirror images across symmetry planes.
+  const double support = geometry::readSupportFactor(caseDir);
   const double mass = rho0 * delta0 * delta0 * delta0;
-  const SurfaceParticles surface = sampleBodies(solids, domain, delta0, rho0, mass);
+  const SurfaceParticles surface = sampleBodies(solids, domain, delta0, rho0, mass, support * delta0);
   std::vector<solids::BodyRecord> records;
   for (const auto& b : solids.bodies) records.push_back(b.record());
 
@@ -225,6 +238,12 @@ int run(int argc, char* argv[])
           faces += (faces.empty() ? "" : ", ") + std::string(geometry::faceNames[std::size_t(f)]) + " " +
                    num(planes.droppedArea[std::size_t(f)]) + " m^2";
       log.info("  faces on symmetry planes, not sampled (the body continues through the plane): " + faces);
+      if (surface.images[b] > 0)
+        log.info("  mirror images across those planes of the surface particles within R = " + num(support * delta0) +
+                 " m of them: " + std::to_string(surface.images[b]) + " (dS = 0: no load; solids/SymmetryPlaneImages.hpp)");
+      else
+        log.info("  no mirror images across those planes: the body's motion does not keep its reflection "
+                 "(fixed, or planarMotion along the plane's normal, does)");
       log.info("  surface particles " + std::to_string(surface.count[b]) + ", sampled area " + num(sampled) +
                " m^2, exact " + num(exactArea - left) + " m^2 (" +
                num(100.0 * (sampled + left - exactArea) / exactArea, 3) + " %; the whole surface " + num(exactArea) +

@@ -1,0 +1,54 @@
+#pragma once
+// Mirror images of a body's surface particles across the symmetry planes its end lies on
+// (NUMERICS.md and the paper are silent; SymmetryPlaneFaces.hpp says why such a face has no
+// particles). A symmetry plane stands for the mirrored domain, so a body through it has a
+// mirror half beyond it. The fluid's operators see the space beyond a plane only through the
+// one layer of symmetry particles ON the plane (with (27)'s values, or the covered
+// particles' body values, CoveredSymmetryParticles.hpp): next to the body's side that
+// layer does not mirror the body's surface, and the fluid layer nearest the plane gets sums
+// that the fluid at mid-slab does not. The images fill that in: gcsphMeshSolids adds, for
+// each surface particle within `reach` (the support radius) of such a plane, its reflection
+// in the plane (position and normal reflected), as a solid-surface particle of the same
+// body with dS = 0: it moves rigidly with the body (33), its pressure comes from (25), it is
+// summed by the fluid, the shifting and the covered test like any surface particle, and it
+// carries no load in (31)-(32) (the body's surface inside the box carries all of it), and
+// the penetration guard at the bodies (SolidSurfaceGuard.hpp, which acts within a surface
+// particle's patch dS) does not act through it: fluid lies on the box's side only.
+// Images are made only for a body whose motion keeps the reflection: `motion fixed`, or
+// free with planarMotion along the plane's normal (it moves in the plane and turns about
+// its normal, so the reflected points stay the mirror of the moved ones); other bodies get
+// none (their end could not stay on the plane anyway).
+//
+// Measured (2026-12-25): tutorials/settlingCylinder's prism at delta0 5e-4 in a 10 x 15 mm
+// box, 10 layers between symmetry z planes, dt 2.5e-5, float, CPU. Without images a 3-D
+// motion grew beside the prism from the planes inwards: the rms U_z of the fluid within 2 mm
+// of the axis was 0.00081 m/s at 20 ms and 0.0022 at 30 ms (0.0054 at 50 ms) against the
+// body's 0.013 and 0.018 m/s, and the fastest fluid moved at twice the body's speed; with the
+// images (and their images in the shifting, sph/Shifting.hpp) 0.00049 and 0.00076 m/s, the
+// fastest fluid at 1.07 times the body's speed. On the GPU (H200) the paper's coarse case
+// (-coarse, delta0 2.5e-4) stopped at 84 ms without them (rho/rho0 = 1.10 beside the
+// prism's end, the guard acting at the planes from 40 ms) and ran smoothly to 0.2 s with
+// them (stopped at 0.228 s at a corner of the box); tutorials/dkt stopped in the closing gap
+// between its two prisms either way (0.257 s without, 0.2445 s with them), but without them
+// its density range and fastest fluid had grown from 0.15 s on (rho/rho0 in [0.92, 1.03] and
+// 0.20 m/s at 0.25 s, the bodies at 0.04 m/s), with them [0.9987, 1.0016] and the bodies'
+// speed up to 0.24 s.
+#include "geometry/BoxDomain.hpp"
+#include "geometry/SurfaceSamples.hpp"
+#include "solids/PlacedBody.hpp"
+#include "solids/SymmetryPlaneFaces.hpp"
+
+namespace gcsph::solids {
+
+// Whether body's motion keeps its mirror image across a plane normal to `axis` (see the
+// header).
+bool keepsMirrorImage(const RigidBody& body, int axis);
+
+// The images (shape coordinates, area 0) of `sampling.kept` across each symmetry face of
+// `domain` on which the body has left out a face (sampling.droppedArea > 0), for the kept
+// samples within `reach` of that plane; none for a body that does not keep its mirror image.
+geometry::SurfaceSamples symmetryPlaneImages(const PlacedBody& placed, const RigidBody& body,
+                                             const SymmetryPlaneSampling& sampling, const geometry::BoxDomain& domain,
+                                             double reach);
+
+} // namespace gcsph::solids
