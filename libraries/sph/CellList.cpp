@@ -26,13 +26,13 @@ CellList<Real>::CellList(parallel::Backend space, const CellGrid<Real>& grid)
 
 template <class Real>
 void CellList<Real>::build(const parallel::Exec& exec, parallel::Span<const Vec3<Real>> positions,
-                           parallel::Workspace& ws)
+                           parallel::Workspace& ws, parallel::Span<const particles::ParticleKind> fluidFirst)
 {
   const Index n = positions.size();
   keys_.resize(n);
   permutation_.resize(n);
   try {
-    sortByCell(exec, grid_, positions, keys_.view(), permutation_.view(), ws);
+    sortByCell(exec, grid_, positions, keys_.view(), permutation_.view(), ws, fluidFirst);
   } catch (...) {
     keys_.resize(0);
     permutation_.resize(0);

@@ -10,6 +10,7 @@
 #include "parallel/Exec.hpp"
 #include "parallel/Span.hpp"
 #include "parallel/Vec3.hpp"
+#include "particles/ParticleKind.hpp"
 #include "sph/CellGrid.hpp"
 #include "sph/CellWalkView.hpp"
 
@@ -23,8 +24,9 @@ public:
   CellList(parallel::Backend space, const CellGrid<Real>& grid);
 
   // Bins and sorts the particles at `positions` (any order). Throws DomainCheckError when
-  // a particle does not bin; the list is then left empty.
-  void build(const parallel::Exec& exec, parallel::Span<const Vec3<Real>> positions, parallel::Workspace& ws);
+  // a particle does not bin; the list is then left empty. fluidFirst: SortByCell.hpp.
+  void build(const parallel::Exec& exec, parallel::Span<const Vec3<Real>> positions, parallel::Workspace& ws,
+             parallel::Span<const particles::ParticleKind> fluidFirst = {});
 
   const CellGrid<Real>& grid() const { return grid_; }
   Index size() const { return permutation_.size(); }

@@ -33,12 +33,6 @@ template <class Real> struct VolumeKernel {
   GCSPH_HD void operator()(Index i) const { volume[i] = mass[i] / rho[i]; }
 };
 
-struct FluidFirstKey {
-  parallel::Span<const ParticleKind> kind;
-  parallel::Span<std::uint32_t> key;
-  GCSPH_HD void operator()(Index i) const { key[i] = kind[i] == ParticleKind::fluid ? 0u : 1u; }
-};
-
 // Commits the Jacobi sweep of the boundary conditions: p of wall, solid-surface and
 // symmetry particles from (25)/(27), u of symmetry particles from (27), rho from the
 // inverse of (4).
@@ -243,23 +237,12 @@ FluidSolver<Real>::FluidSolver(const parallel::Exec& exec, const FluidSolverSett
     *a = Array<std::int32_t>(exec_.backend, n);
     a->zero();  // no fallbacks to report before the first evaluation
   }
-  permutation_ = Array<Index>(exec_.backend, n);
-  keys_ = Array<std::uint32_t>(exec_.backend, n);
   const auto kinds = store_.kind().toHost();
   for (const auto k : kinds)
     nFluid_ += k == ParticleKind::fluid ? 1 : 0;
   // A list with a skin is rebuilt before any particle has moved half of it (a margin of
   // 1e-3 of the skin for the rounding of the distances against R + s and R).
   halfSkin_ = static_cast<Real>(0.5 * settings.neighbourListSkin * settings.delta0 * (1 - 1e-3));
-}
-
-template <class Real> void FluidSolver<Real>::partitionFluidFirst()
-{
-  const Index n = store_.size();
-  parallel::parallelFor(exec_, n, FluidFirstKey{store_.kind().cview(), keys_.view()});
-  parallel::iota(exec_, permutation_.view());
-  parallel::stableSortByKey(exec_, keys_.view(), permutation_.view(), ws_, 1);
-  store_.reorder(exec_, permutation_);
 }
 
 template <class Real> void FluidSolver<Real>::evaluateRates()
@@ -384,10 +367,9 @@ template <class Real> void FluidSolver<Real>::sortParticles()
   }
   if (!relist_)
     return;  // the list, and so the order, of the last sort serve this step too
-  timer_.mark("partition fluid first");
-  partitionFluidFirst();
+  // Fluid first within each cell, in one sort (FluidSolver.hpp, step 1; SortByCell.hpp).
   timer_.mark("sort by cell");
-  store_.reorder(exec_, search_.sort(store_.position().cview()));
+  store_.reorder(exec_, search_.sort(store_.position().cview(), store_.kind().cview()));
 }
 
 template <class Real> void FluidSolver<Real>::buildNeighbours()

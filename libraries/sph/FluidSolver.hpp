@@ -4,8 +4,10 @@
 // and the boundary particles, written once for the CPU and CUDA back-ends.
 //
 // One step (step()):
-//   1. the neighbour list: a stable partition (fluid particles first, then boundary
-//      particles, each in the order they had), the sort by cell and the CSR list
+//   1. the neighbour list: the stable sort by cell with the fluid first within each cell
+//      (one sort on 2 cell + (kind != fluid): the order of a stable partition, fluid
+//      particles first and then the boundary particles, each in the order they had,
+//      followed by the stable sort by cell; SortByCell.hpp) and the CSR list
 //      (positions are fixed during the two stages, so one list serves both evaluations of
 //      F) -- every step, or, with a list skin s (FluidSolverSettings::neighbourListSkin),
 //      only when a particle has moved s delta0 / 2 since the last build, after
@@ -15,7 +17,7 @@
 //   4. positions (23), shifting (17)-(19) (only fluid), the wall guard (FluidStepGuard.hpp).
 // Between steps the store is in the order of the last sort; the written clouds are its
 // fluid particles and then its boundary particles, each in that order, which is what the
-// partition of step 1 makes of it: a run restarted from a time folder continues bit for
+// fluid-first order of step 1 makes of it: a run restarted from a time folder continues bit for
 // bit as the uninterrupted run (on one back-end), with a list skin too when the writer
 // called renewNeighbours() at the write (gcsphSolve does).
 //
@@ -81,7 +83,7 @@ public:
   void step();
 
   // The phases of step(), in its order (see above).
-  void sortParticles();   // partition + sort by cell (DomainCheckError as step), or nothing (header, 1.)
+  void sortParticles();   // the fluid-first sort by cell (DomainCheckError as step), or nothing (header, 1.)
   void buildNeighbours(); // the step's CSR list at the current positions (or the kept one); saves f^n
   void evaluateRates();   // F at the state the store holds (the step's list)
   void predictorStage();  // (20)
@@ -145,7 +147,6 @@ public:
   NeighbourListLayout neighbourListLayout() const { return search_.csrList().layout(); }
 
 private:
-  void partitionFluidFirst();
   // The symmetry faces of the settings as the boundary values' mirror planes.
   MirrorPlanes<Real> mirrorPlanes(parallel::Span<const Vec3<Real>> positions) const;
   template <class NV> void evaluateRatesOn(const NV& nv);
@@ -167,8 +168,6 @@ private:
   CsrNeighbourView<Real> nv_{};
   parallel::Workspace ws_;
   template <class T> using Array = parallel::DeviceArray<T>;
-  Array<Index> permutation_;
-  Array<std::uint32_t> keys_;
   Array<Real> volume_, rho0_, drhodt_, pNew_, l1_;
   Array<Vec3<Real>> u0_, dudt_, lapU_, gradP_, accel_, uNew_, shift_;
   Array<Vec3<Real>> wallAccel_; // (du/dt) of (25); size 0 unless useWallAcceleration()

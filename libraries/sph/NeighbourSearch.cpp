@@ -35,10 +35,11 @@ NeighbourSearch<Real>::NeighbourSearch(const parallel::Exec& exec, const Periodi
 }
 
 template <class Real>
-parallel::Span<const Index> NeighbourSearch<Real>::sort(parallel::Span<const Vec3<Real>> positions)
+parallel::Span<const Index> NeighbourSearch<Real>::sort(parallel::Span<const Vec3<Real>> positions,
+                                                         parallel::Span<const particles::ParticleKind> fluidFirst)
 {
   sorted_ = false;
-  cells_.build(exec_, positions, ws_);
+  cells_.build(exec_, positions, ws_, fluidFirst);
   atSort_.resize(positions.size());
   parallel::gather(exec_, positions, cells_.permutation(), atSort_.view());
   sorted_ = true;

@@ -22,6 +22,7 @@
 #include "parallel/Exec.hpp"
 #include "parallel/Span.hpp"
 #include "parallel/Vec3.hpp"
+#include "particles/ParticleKind.hpp"
 #include "sph/CellGrid.hpp"
 #include "sph/CellList.hpp"
 #include "sph/CellWalkView.hpp"
@@ -46,8 +47,10 @@ public:
   // Bins and stable-sorts the particles at `positions` (current order). Returns the
   // permutation (permutation[k] = current index of the particle for sorted slot k), valid
   // until the next sort. Throws DomainCheckError for particles outside the domain or with
-  // non-finite positions (indices refer to `positions`).
-  parallel::Span<const Index> sort(parallel::Span<const Vec3<Real>> positions);
+  // non-finite positions (indices refer to `positions`). fluidFirst (the kinds, optional):
+  // within a cell the fluid first, each group in its current order (SortByCell.hpp).
+  parallel::Span<const Index> sort(parallel::Span<const Vec3<Real>> positions,
+                                   parallel::Span<const particles::ParticleKind> fluidFirst = {});
 
   // True when no sort was made yet, the particle count changed, or a particle moved more
   // than skin/2 since the last sort. sortedPositions: current positions in sorted order.

@@ -9,6 +9,7 @@
 #include "parallel/Exec.hpp"
 #include "parallel/Span.hpp"
 #include "parallel/Vec3.hpp"
+#include "particles/ParticleKind.hpp"
 #include "sph/CellGrid.hpp"
 
 #include <cstdint>
@@ -20,8 +21,15 @@ namespace gcsph::sph {
 // every particle array by new[k] = old[permutation[k]] (parallel::gather). Throws a
 // DomainCheckError, before sorting, if a particle does not bin (DomainCheck.hpp).
 // keys and permutation must have positions.size() entries.
+// fluidFirst (the particles' kinds; empty: not used): within each cell the fluid particles
+// come first, then the others, each in their current order: the sort runs on the key
+// 2 cell + (kind != fluid). That is the order of a stable partition (fluid first) followed
+// by this stable sort by cell, bit for bit, in one sort instead of a sort and a reorder
+// more (sph/FluidSolver.hpp step 1; tests/benchmarks/RESULTS.md 2026-12-25: the partition
+// cost 0.17 ms of a 3.3 ms step at 125k particles).
 template <class Real>
 void sortByCell(const parallel::Exec& exec, const CellGrid<Real>& grid, parallel::Span<const Vec3<Real>> positions,
-                parallel::Span<std::uint32_t> keys, parallel::Span<Index> permutation, parallel::Workspace& ws);
+                parallel::Span<std::uint32_t> keys, parallel::Span<Index> permutation, parallel::Workspace& ws,
+                parallel::Span<const particles::ParticleKind> fluidFirst = {});
 
 }  // namespace gcsph::sph

@@ -4,6 +4,7 @@
 #include "sph/CellGrid.hpp"
 #include "sph/NeighbourSearchTestSupport.hpp"
 #include "sph/SortByCell.hpp"
+#include "particles/ParticleKind.hpp"
 
 #include <gtest/gtest.h>
 
@@ -25,14 +26,16 @@ struct SortResult {
 };
 
 template <class Real>
-SortResult sortOn(Backend backend, const CellGrid<Real>& grid, const std::vector<Vec3<Real>>& x)
+SortResult sortOn(Backend backend, const CellGrid<Real>& grid, const std::vector<Vec3<Real>>& x,
+                  const std::vector<particles::ParticleKind>& kinds = {})
 {
   const Exec exec{backend};
   parallel::Workspace ws(backend);
   DeviceArray<Vec3<Real>> d(backend, x);
   DeviceArray<std::uint32_t> keys(backend, d.size());
   DeviceArray<Index> perm(backend, d.size());
-  sortByCell(exec, grid, d.cview(), keys.view(), perm.view(), ws);
+  DeviceArray<particles::ParticleKind> k(backend, kinds);
+  sortByCell(exec, grid, d.cview(), keys.view(), perm.view(), ws, k.cview());
   return SortResult{keys.toHost(), perm.toHost()};
 }
 
@@ -103,6 +106,38 @@ TEST_P(SortByCellTest, EmptySetSortsToNothing)
   const auto r = sortOn(GetParam(), grid, std::vector<Vec3d>{});
   EXPECT_TRUE(r.keys.empty());
   EXPECT_TRUE(r.permutation.empty());
+}
+
+TEST_P(SortByCellTest, FluidFirstInOneSortIsThePartitionThenTheSort)
+{
+  // The solver's order (FluidSolver.hpp step 1): a stable partition, fluid first, then the
+  // stable sort by cell; sortByCell with the kinds gives it in one sort, bit for bit, and
+  // the cell keys (not the sort's combined ones), on both back-ends.
+  GCSPH_SKIP_IF_UNAVAILABLE(GetParam());
+  using particles::ParticleKind;
+  const auto box = test::makeBox({0, 0, 0}, {1, 1, 1}, true, false, true);
+  const auto grid = CellGrid<double>::make(box, 0.3);
+  const auto x = test::randomIn(box, 20000, 23);
+  std::vector<ParticleKind> kinds(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i)
+    kinds[i] = i % 3 == 0 ? ParticleKind::fluid : (i % 3 == 1 ? ParticleKind::wall : ParticleKind::solidSurface);
+  // The reference: partition, then sort the partitioned positions by cell alone.
+  std::vector<Index> partition;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (kinds[i] == ParticleKind::fluid) partition.push_back(static_cast<Index>(i));
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (kinds[i] != ParticleKind::fluid) partition.push_back(static_cast<Index>(i));
+  std::vector<Vec3d> partitioned;
+  for (const Index i : partition) partitioned.push_back(x[static_cast<std::size_t>(i)]);
+  const auto bySort = sortOn(Backend::cpu, grid, partitioned);
+  std::vector<Index> reference(x.size());
+  for (std::size_t k = 0; k < x.size(); ++k) reference[k] = partition[static_cast<std::size_t>(bySort.permutation[k])];
+
+  const auto r = sortOn(GetParam(), grid, x, kinds);
+  EXPECT_EQ(r.permutation, reference);
+  EXPECT_EQ(r.keys, bySort.keys) << "the keys are the cells'";
+  // And it is not the plain sort by cell: fluid and the others interleave there.
+  EXPECT_NE(sortOn(GetParam(), grid, x).permutation, reference);
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, SortByCellTest, ::testing::ValuesIn(test::allBackends()), test::backendParamName);
