@@ -14,6 +14,19 @@
 // carries no load in (31)-(32) (the body's surface inside the box carries all of it), and
 // the penetration guard at the bodies (SolidSurfaceGuard.hpp, which acts within a surface
 // particle's patch dS) does not act through it: fluid lies on the box's side only.
+// A known defect (found 2026-12-25, not fixed yet): an image's pressure (25) is summed over
+// the fluid of its list neighbours and their mirror images (sph/BoundaryValues.hpp), but
+// for a particle BEYOND the plane a fluid particle's image can lie within R while the fluid
+// particle itself does not (the walk over the list finds every image only for particles on
+// the fluid's side), so an image's support is cut: in the quick case the images 2.5
+// delta0 beyond the planes see no fluid at all and keep p = 0 (their partners: +-0.89 Pa
+// after 20 steps), the nearer rows a part of it (the boundary fallback count: 48); and a
+// covered symmetry particle on the plane, as near to an image as to its partner, may take
+// the image's values (CoveredSymmetryParticles.hpp keeps the first nearest). The
+// exact form is the partner's values copied to the image each stage (an index map kept
+// through the sorts) or (25) evaluated at the reflected position; either is to do. The
+// images' positions, normals and velocities are exact, which is what the measurement below
+// shows the fluid needed most.
 // Images are made only for a body whose motion keeps the reflection: `motion fixed`, or
 // free with planarMotion along the plane's normal (it moves in the plane and turns about
 // its normal, so the reflected points stay the mirror of the moved ones); other bodies get
