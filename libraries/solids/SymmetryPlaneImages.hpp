@@ -14,19 +14,16 @@
 // carries no load in (31)-(32) (the body's surface inside the box carries all of it), and
 // the penetration guard at the bodies (SolidSurfaceGuard.hpp, which acts within a surface
 // particle's patch dS) does not act through it: fluid lies on the box's side only.
-// A known defect (found 2026-12-25, not fixed yet): an image's pressure (25) is summed over
-// the fluid of its list neighbours and their mirror images (sph/BoundaryValues.hpp), but
-// for a particle BEYOND the plane a fluid particle's image can lie within R while the fluid
-// particle itself does not (the walk over the list finds every image only for particles on
-// the fluid's side), so an image's support is cut: in the quick case the images 2.5
-// delta0 beyond the planes see no fluid at all and keep p = 0 (their partners: +-0.89 Pa
-// after 20 steps), the nearer rows a part of it (the boundary fallback count: 48); and a
-// covered symmetry particle on the plane, as near to an image as to its partner, may take
-// the image's values (CoveredSymmetryParticles.hpp keeps the first nearest). The
-// exact form is the partner's values copied to the image each stage (an index map kept
-// through the sorts) or (25) evaluated at the reflected position; either is to do. The
-// images' positions, normals and velocities are exact, which is what the measurement below
-// shows the fluid needed most.
+// An image's own (25) would be summed over a cut support (a fluid particle's mirror image
+// can lie within R of a particle beyond the plane while the fluid particle does not, and
+// the walk over the list misses it: the images 2.5 delta0 beyond the planes of the quick
+// case saw no fluid and kept p = 0 while their partners had +-0.89 Pa), so each image takes
+// its partner's p and rho after every stage's boundary values (sph/MirrorPartners.hpp,
+// found through the cell list after each sort); then no image falls back (the quick case's
+// boundary fallback count 48 -> 0), the case's mirror symmetry in x holds to round-off
+// again (|U_x| / |U_y| 7e-16; 7e-10 while the images had their own (25)), and a covered
+// symmetry particle that takes an image's values (CoveredSymmetryParticles.hpp keeps the
+// first of equally near surface particles) takes its partner's.
 // Images are made only for a body whose motion keeps the reflection: `motion fixed`, or
 // free with planarMotion along the plane's normal (it moves in the plane and turns about
 // its normal, so the reflected points stay the mirror of the moved ones); other bodies get
@@ -37,8 +34,9 @@
 // motion grew beside the prism from the planes inwards: the rms U_z of the fluid within 2 mm
 // of the axis was 0.00081 m/s at 20 ms and 0.0022 at 30 ms (0.0054 at 50 ms) against the
 // body's 0.013 and 0.018 m/s, and the fastest fluid moved at twice the body's speed; with the
-// images (and their images in the shifting, sph/Shifting.hpp) 0.00049 and 0.00076 m/s, the
-// fastest fluid at 1.07 times the body's speed. On the GPU (H200) the paper's coarse case
+// images (and their images in the shifting, sph/Shifting.hpp) 0.00049 and 0.00077 m/s, the
+// fastest fluid at 1.07 times the body's speed (the same with and without the partners'
+// values). On the GPU (H200; the images with their own (25) then) the paper's coarse case
 // (-coarse, delta0 2.5e-4) stopped at 84 ms without them (rho/rho0 = 1.10 beside the
 // prism's end, the guard acting at the planes from 40 ms) and ran smoothly to 0.2 s with
 // them (stopped at 0.228 s at a corner of the box); tutorials/dkt stopped in the closing gap

@@ -240,6 +240,30 @@ FluidSolver<Real>::FluidSolver(const parallel::Exec& exec, const FluidSolverSett
   const auto kinds = store_.kind().toHost();
   for (const auto k : kinds)
     nFluid_ += k == ParticleKind::fluid ? 1 : 0;
+  // Boundary particles beyond a symmetry face (mirror images, MirrorPartners.hpp): each
+  // takes its partner's values; the map is made after every sort.
+  for (int f = 0; f < 6; ++f) {
+    const int a = f / 2;
+    if (!settings_.symmetryFace[static_cast<std::size_t>(f)])
+      continue;
+    (f % 2 == 0 ? mirrorFaces_.symLower : mirrorFaces_.symUpper)[a] = true;
+    mirrorFaces_.lower[a] = static_cast<Real>(settings_.lower[a]);
+    mirrorFaces_.upper[a] = static_cast<Real>(settings_.upper[a]);
+  }
+  if (mirrorFaces_.any()) {
+    const Real tolerance = mirrorTolerance();
+    const auto positions = store_.position().toHost();
+    bool beyond = false;
+    for (std::size_t i = 0; i < positions.size() && !beyond; ++i) {
+      if (kinds[i] == ParticleKind::fluid || kinds[i] == ParticleKind::symmetry)
+        continue;
+      for (int a = 0; a < 3; ++a)
+        beyond = beyond || (mirrorFaces_.symLower[a] && positions[i][a] < mirrorFaces_.lower[a] - tolerance) ||
+                 (mirrorFaces_.symUpper[a] && positions[i][a] > mirrorFaces_.upper[a] + tolerance);
+    }
+    if (beyond)
+      mirrorPartner_ = Array<Index>(exec_.backend, n);
+  }
   // A list with a skin is rebuilt before any particle has moved half of it (a margin of
   // 1e-3 of the skin for the rounding of the distances against R + s and R).
   halfSkin_ = static_cast<Real>(0.5 * settings.neighbourListSkin * settings.delta0 * (1 - 1e-3));
@@ -301,6 +325,9 @@ template <class Real> template <class NV> void FluidSolver<Real>::evaluateRatesO
   timer_.mark("boundary apply, count");
   parallel::parallelFor(exec_, n,
                         ApplyBoundaryValues<Real>{c.kind, pNew_.cview(), uNew_.cview(), eos_, v.p, v.rho, v.velocity});
+  if (mirrorPartner_.size() > 0)
+    parallel::parallelFor(exec_, n,
+                          CopyFromMirrorPartner<Real>{mirrorPartner_.cview(), v.p, v.rho, boundaryFellBack_.view()});
 
   // grad^c p, a = grad^c p / rho and L1 of (14) in one pass; then L2 of (14), which needs a
   // of every neighbour, and d rho / dt (ContinuityRate.hpp).
@@ -385,6 +412,13 @@ template <class Real> void FluidSolver<Real>::buildNeighbours()
     }
     listValid_ = true;
     ++listBuilds_;
+    if (mirrorPartner_.size() > 0) {
+      timer_.mark("mirror partners");
+      const CellWalkView<Real> cells = search_.cellWalk(positions);
+      parallel::parallelFor(exec_, store_.size(),
+                            FindMirrorPartner<Real>{store_.kind().cview(), positions, cells.grid, cells.cellStart,
+                                                    mirrorFaces_, mirrorTolerance(), mirrorPartner_.view()});
+    }
   }
   correctionsOfThisStep_ = false;  // the step's first evaluation of F builds B, Bhat and V
   timer_.mark("integration");

@@ -30,7 +30,9 @@
 //   boundary values from the current fluid values, in one pass (BoundaryValues.hpp):
 //   wall and solid-surface p by (25), symmetry p and u by (27), boundary rho from the
 //   inverse of (4) (their volumes enter the next stage), all from the FLUID neighbours with a
-//   fluid-side B accumulated in that pass (FluidSideCorrection.hpp); grad^c p and a = grad^c p / rho
+//   fluid-side B accumulated in that pass (FluidSideCorrection.hpp), then boundary particles
+//   beyond a symmetry plane take their mirror partner's p and rho (MirrorPartners.hpp; the
+//   map is made with the list); grad^c p and a = grad^c p / rho
 //   for all, with L1 of (14) for the fluid (PressureGradient.hpp); then for the fluid d rho/dt
 //   by (14) (Gamma = 0: (12)) and du/dt by (13).
 // Boundary velocities of walls are what the store holds (0 or the lid velocity, from the
@@ -59,6 +61,7 @@
 #include "sph/FluidSolverDiagnostics.hpp"
 #include "sph/FluidSolverSettings.hpp"
 #include "sph/Mat3.hpp"
+#include "sph/MirrorPartners.hpp"
 #include "sph/NeighbourSearch.hpp"
 #include "sph/PeriodicBox.hpp"
 #include "sph/QuinticKernel.hpp"
@@ -172,6 +175,11 @@ private:
   Array<Vec3<Real>> u0_, dudt_, lapU_, gradP_, accel_, uNew_, shift_;
   Array<Vec3<Real>> wallAccel_; // (du/dt) of (25); size 0 unless useWallAcceleration()
   Array<std::int32_t> covered_;  // covered symmetry particles; size 0 unless useCoveredMask()
+  // Boundary particles beyond a symmetry face and their partners (MirrorPartners.hpp): the
+  // partner's index, -1 for none; size 0 where the store has no such particle.
+  Array<Index> mirrorPartner_;
+  SymmetryFaces<Real> mirrorFaces_{};
+  Real mirrorTolerance() const { return static_cast<Real>(1e-3 * settings_.delta0); }
   Array<Mat3<Real>> gradU_;
   Array<SymTensor3<Real>> b_, bhat_;
   Array<std::int32_t> flags_, boundaryFellBack_, intervened_;

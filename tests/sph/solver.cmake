@@ -31,3 +31,8 @@ target_link_libraries(sphFluidStepAllocationTest PRIVATE ${CMAKE_DL_LIBS})
 gcsph_add_test(sphNeighbourListSkinTest
   KERNEL_SOURCES ${CMAKE_CURRENT_LIST_DIR}/NeighbourListSkinTest.cpp
   DEPENDS gcsph::sph gcsph::particles gcsph::geometry gcsph::parallel gcsph::core)
+# Boundary particles beyond a symmetry plane take their mirror partner's values
+# (sph/MirrorPartners.hpp; a kernel source: the functors run on the back-end).
+gcsph_add_test(sphMirrorPartnersTest
+  KERNEL_SOURCES ${CMAKE_CURRENT_LIST_DIR}/MirrorPartnersTest.cpp
+  DEPENDS gcsph::sph gcsph::particles gcsph::geometry gcsph::parallel gcsph::core)

@@ -1,0 +1,136 @@
+// Boundary particles beyond a symmetry plane take their mirror partner's values
+// (sph/MirrorPartners.hpp), on every back-end: each image finds the particle of its kind
+// at its reflection through the cell list after a sort (also across the edge of two
+// planes), none is found for an image without one or with a partner of another kind, and
+// the copy gives the image the partner's p and rho and clears its fallback flag, touching
+// nothing else. A kernel source: the functors run on the back-end.
+#include "common/Backends.hpp"
+#include "parallel/Algorithms.hpp"
+#include "parallel/DeviceArray.hpp"
+#include "parallel/ParallelFor.hpp"
+#include "sph/MirrorPartners.hpp"
+#include "sph/NeighbourSearch.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+using namespace gcsph;
+using particles::ParticleKind;
+
+namespace {
+
+class MirrorPartners : public ::testing::TestWithParam<parallel::Backend> {
+protected:
+  void SetUp() override { GCSPH_SKIP_IF_UNAVAILABLE(GetParam()); }
+};
+
+} // namespace
+
+TEST_P(MirrorPartners, ImagesFindTheirPartnersAndTakeTheirValues)
+{
+  const parallel::Exec exec{GetParam()};
+  const double d = 0.1, R = 0.3; // the spacing (for the tolerance) and the support radius
+  // Box [0,1] x [0,1] x [0,0.4], symmetry faces z = 0 and x = 1 (an edge along y).
+  sph::PeriodicBox<double> box;
+  box.lower = {0, 0, 0};
+  box.length = {1, 1, 0.4};
+  sph::SymmetryFaces<double> faces;
+  faces.lower = {0, 0, 0};
+  faces.upper = {1, 1, 0.4};
+  faces.symLower[2] = true;
+  faces.symUpper[0] = true;
+  struct P {
+    Vec3d x;
+    ParticleKind kind;
+    double p;
+  };
+  std::vector<P> in;
+  for (int k = 0; k < 40; ++k) // fluid filler (never matched)
+    in.push_back({{0.05 + 0.1 * (k % 10), 0.05 + 0.1 * (k / 10), 0.05}, ParticleKind::fluid, -1.0});
+  // Sources inside the box (p tags 10 + k) and their images: across z = 0, across x = 1,
+  // across both (the edge).
+  const std::vector<Vec3d> sources = {{0.31, 0.52, 0.05}, {0.47, 0.2, 0.15}, {0.95, 0.6, 0.05}, {0.83, 0.13, 0.25}};
+  for (std::size_t k = 0; k < sources.size(); ++k) {
+    const ParticleKind kind = k % 2 == 0 ? ParticleKind::solidSurface : ParticleKind::wall;
+    const Vec3d s = sources[k];
+    in.push_back({s, kind, 10.0 + double(k)});
+    in.push_back({{s.x, s.y, -s.z}, kind, 0.0});                 // across z = 0
+    if (s.x > 1 - R) {
+      in.push_back({{2 - s.x, s.y, s.z}, kind, 0.0});            // across x = 1
+      in.push_back({{2 - s.x, s.y, -s.z}, kind, 0.0});           // across the edge
+    }
+  }
+  in.push_back({{0.6, 0.6, -0.05}, ParticleKind::solidSurface, 0.0}); // no partner
+  in.push_back({{0.31, 0.52, -0.1}, ParticleKind::wall, 0.0});        // a partner of another kind only
+  in.push_back({{0.31, 0.52, 0.1}, ParticleKind::solidSurface, 7.0});
+  const Index n = static_cast<Index>(in.size());
+
+  std::vector<Vec3d> x;
+  std::vector<ParticleKind> kind;
+  std::vector<double> p, rho;
+  for (const P& q : in) {
+    x.push_back(q.x);
+    kind.push_back(q.kind);
+    p.push_back(q.p);
+    rho.push_back(1000 + q.p);
+  }
+  // Sorted by cell as the solver's store is (the cell list needs the sorted order).
+  sph::NeighbourSearch<double> search(exec, box, R);
+  parallel::DeviceArray<Vec3d> x0(exec.backend, x), xs(exec.backend, n);
+  parallel::DeviceArray<ParticleKind> k0(exec.backend, kind), ks(exec.backend, n);
+  parallel::DeviceArray<double> p0(exec.backend, p), ps(exec.backend, n), r0(exec.backend, rho), rs(exec.backend, n);
+  const auto perm = search.sort(x0.cview());
+  parallel::gather(exec, x0.cview(), perm, xs.view());
+  parallel::gather(exec, k0.cview(), perm, ks.view());
+  parallel::gather(exec, p0.cview(), perm, ps.view());
+  parallel::gather(exec, r0.cview(), perm, rs.view());
+  const auto cells = search.cellWalk(xs.cview());
+  parallel::DeviceArray<Index> partner(exec.backend, n);
+  parallel::parallelFor(exec, n,
+                        sph::FindMirrorPartner<double>{ks.cview(), xs.cview(), cells.grid, cells.cellStart, faces, 1e-3 * d,
+                                                       partner.view()});
+  parallel::DeviceArray<std::int32_t> fellBack(exec.backend, std::vector<std::int32_t>(std::size_t(n), 1));
+  parallel::parallelFor(exec, n, sph::CopyFromMirrorPartner<double>{partner.cview(), ps.view(), rs.view(), fellBack.view()});
+
+  const auto hx = xs.toHost();
+  const auto hk = ks.toHost();
+  const auto hp = ps.toHost();
+  const auto hr = rs.toHost();
+  const auto hpart = partner.toHost();
+  const auto hf = fellBack.toHost();
+  int images = 0, matched = 0;
+  for (Index i = 0; i < n; ++i) {
+    const Vec3d xi = hx[std::size_t(i)];
+    const bool beyond = xi.z < 0 || xi.x > 1;
+    if (!beyond || hk[std::size_t(i)] == ParticleKind::fluid) {
+      EXPECT_EQ(hpart[std::size_t(i)], -1) << "not an image: " << xi.x << " " << xi.y << " " << xi.z;
+      EXPECT_EQ(hf[std::size_t(i)], 1) << "untouched";
+      continue;
+    }
+    ++images;
+    const Vec3d y{xi.x > 1 ? 2 - xi.x : xi.x, xi.y, xi.z < 0 ? -xi.z : xi.z};
+    const Index j = hpart[std::size_t(i)];
+    bool expected = false;
+    for (Index k = 0; k < n; ++k)
+      expected = expected || (hk[std::size_t(k)] == hk[std::size_t(i)] && norm(hx[std::size_t(k)] - y) < 1e-12);
+    if (!expected) {
+      EXPECT_EQ(j, -1) << "no partner of its kind at " << y.x << " " << y.y << " " << y.z;
+      EXPECT_EQ(hp[std::size_t(i)], 0.0);
+      EXPECT_EQ(hf[std::size_t(i)], 1);
+      continue;
+    }
+    ++matched;
+    ASSERT_GE(j, 0) << "image at " << xi.x << " " << xi.y << " " << xi.z;
+    EXPECT_LT(norm(hx[std::size_t(j)] - y), 1e-12);
+    EXPECT_EQ(hk[std::size_t(j)], hk[std::size_t(i)]);
+    EXPECT_EQ(hp[std::size_t(i)], hp[std::size_t(j)]);
+    EXPECT_GE(hp[std::size_t(i)], 10.0) << "a source's tag";
+    EXPECT_EQ(hr[std::size_t(i)], hr[std::size_t(j)]);
+    EXPECT_EQ(hf[std::size_t(i)], 0) << "the image did not fall back";
+  }
+  EXPECT_EQ(images, 4 + 2 + 2 + 2) << "4 across z, 2 across x, 2 across the edge, the two without a partner";
+  EXPECT_EQ(matched, 4 + 2 + 2);
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, MirrorPartners, ::testing::ValuesIn(test::allBackends()), test::backendParamName);
