@@ -9,8 +9,8 @@
 // that the fluid at mid-slab does not. The images fill that in: gcsphMeshSolids adds, for
 // each surface particle within `reach` (the support radius) of such a plane, its reflection
 // in the plane (position and normal reflected), as a solid-surface particle of the same
-// body with dS = 0: it moves rigidly with the body (33), its pressure comes from (25), it is
-// summed by the fluid, the shifting and the covered test like any surface particle, and it
+// body with dS = 0: it moves rigidly with the body (33), it takes its partner's pressure and
+// density (below), it is summed by the fluid, the shifting and the covered test like any surface particle, and it
 // carries no load in (31)-(32) (the body's surface inside the box carries all of it), and
 // the penetration guard at the bodies (SolidSurfaceGuard.hpp, which acts within a surface
 // particle's patch dS) does not act through it: fluid lies on the box's side only.
@@ -33,12 +33,12 @@
 // box, 10 layers between symmetry z planes, dt 2.5e-5, float, CPU. Without images a 3-D
 // motion grew beside the prism from the planes inwards: the rms U_z of the fluid within 2 mm
 // of the axis was 0.00081 m/s at 20 ms and 0.0022 at 30 ms (0.0054 at 50 ms) against the
-// body's 0.013 and 0.018 m/s, and the fastest fluid moved at twice the body's speed; with the
+// body's 0.013 and 0.017 m/s, and the fastest fluid moved at twice the body's speed; with the
 // images (and their images in the shifting, sph/Shifting.hpp) 0.00049 and 0.00077 m/s, the
 // fastest fluid at 1.07 times the body's speed (the same with and without the partners'
 // values). On the GPU (H200; the images with their own (25) then) the paper's coarse case
 // (-coarse, delta0 2.5e-4) stopped at 84 ms without them (rho/rho0 = 1.10 beside the
-// prism's end, the guard acting at the planes from 40 ms) and ran smoothly to 0.2 s with
+// prism's end, the guard acting at the box faces from 40 ms) and ran smoothly to 0.2 s with
 // them (stopped at 0.228 s at a corner of the box); tutorials/dkt stopped in the closing gap
 // between its two prisms either way (0.257 s without, 0.2445 s with them), but without them
 // its density range and fastest fluid had grown from 0.15 s on (rho/rho0 in [0.92, 1.03] and

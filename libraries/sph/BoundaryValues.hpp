@@ -10,7 +10,7 @@
 // range to launch over (FluidSolver.hpp: the fluid-first order holds between steps only).
 // Accumulators: 6 (fluid-side Binv) + 11 (25) + 16 (27) = 33, against 17 and 22 in two walks.
 //
-// Mirror images across the symmetry planes (MirrorPlanes; the solver's: the box faces of
+// Mirror images across the symmetry planes (MirrorPlanes.hpp; the solver's: the box faces of
 // type symmetry): a symmetry plane stands for the mirrored fluid beyond it, so a boundary
 // particle within R of such a plane also sums the images of its fluid neighbours there
 // (position reflected, the same V, p and rho, u and lap^c u with the normal component
@@ -29,6 +29,7 @@
 #include "particles/ParticleKind.hpp"
 #include "sph/FluidSideCorrection.hpp"
 #include "sph/KernelConcept.hpp"
+#include "sph/MirrorPlanes.hpp"
 #include "sph/PairPass.hpp"
 #include "sph/SymmetryBoundary.hpp"
 #include "sph/WallPressure.hpp"
@@ -36,15 +37,6 @@
 #include <cmath>
 
 namespace gcsph::sph {
-
-// The symmetry planes whose mirror images the boundary values sum (see the header): plane k
-// is x[axis[k]] = coordinate[k]. count 0: none (the positions are then not read).
-template <class Real> struct MirrorPlanes {
-  int count = 0;
-  int axis[6]{};
-  Real coordinate[6]{};
-  parallel::Span<const Vec3<Real>> positions{}; // of every particle, as the neighbour list's
-};
 
 template <class Real, SphKernel K> struct BoundaryValuesEvaluator {
   using RealType = Real;

@@ -241,25 +241,14 @@ FluidSolver<Real>::FluidSolver(const parallel::Exec& exec, const FluidSolverSett
   for (const auto k : kinds)
     nFluid_ += k == ParticleKind::fluid ? 1 : 0;
   // Boundary particles beyond a symmetry face (mirror images, MirrorPartners.hpp): each
-  // takes its partner's values; the map is made after every sort.
-  for (int f = 0; f < 6; ++f) {
-    const int a = f / 2;
-    if (!settings_.symmetryFace[static_cast<std::size_t>(f)])
-      continue;
-    (f % 2 == 0 ? mirrorFaces_.symLower : mirrorFaces_.symUpper)[a] = true;
-    mirrorFaces_.lower[a] = static_cast<Real>(settings_.lower[a]);
-    mirrorFaces_.upper[a] = static_cast<Real>(settings_.upper[a]);
-  }
-  if (mirrorFaces_.any()) {
-    const Real tolerance = mirrorTolerance();
+  // takes its partner's values; the map is made with every list.
+  const MirrorPlanes<Real> planes = mirrorPlanes({});
+  if (planes.count > 0) {
     const auto positions = store_.position().toHost();
     bool beyond = false;
     for (std::size_t i = 0; i < positions.size() && !beyond; ++i) {
-      if (kinds[i] == ParticleKind::fluid || kinds[i] == ParticleKind::symmetry)
-        continue;
-      for (int a = 0; a < 3; ++a)
-        beyond = beyond || (mirrorFaces_.symLower[a] && positions[i][a] < mirrorFaces_.lower[a] - tolerance) ||
-                 (mirrorFaces_.symUpper[a] && positions[i][a] > mirrorFaces_.upper[a] + tolerance);
+      Vec3<Real> y = positions[i];
+      beyond = mayHaveMirrorPartner(kinds[i]) && planes.reflectIntoTheBox(y, mirrorTolerance());
     }
     if (beyond)
       mirrorPartner_ = Array<Index>(exec_.backend, n);
@@ -354,6 +343,7 @@ MirrorPlanes<Real> FluidSolver<Real>::mirrorPlanes(parallel::Span<const Vec3<Rea
     const int a = f / 2;
     m.axis[m.count] = a;
     m.coordinate[m.count] = static_cast<Real>(f % 2 == 0 ? settings_.lower[a] : settings_.upper[a]);
+    m.side[m.count] = f % 2 == 0 ? Real(1) : Real(-1);
     ++m.count;
   }
   m.positions = positions;
@@ -416,8 +406,8 @@ template <class Real> void FluidSolver<Real>::buildNeighbours()
       timer_.mark("mirror partners");
       const CellWalkView<Real> cells = search_.cellWalk(positions);
       parallel::parallelFor(exec_, store_.size(),
-                            FindMirrorPartner<Real>{store_.kind().cview(), positions, cells.grid, cells.cellStart,
-                                                    mirrorFaces_, mirrorTolerance(), mirrorPartner_.view()});
+                            FindMirrorPartner<Real>{store_.kind().cview(), mirrorPlanes(positions), cells.grid,
+                                                    cells.cellStart, mirrorTolerance(), mirrorPartner_.view()});
     }
   }
   correctionsOfThisStep_ = false;  // the step's first evaluation of F builds B, Bhat and V

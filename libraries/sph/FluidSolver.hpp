@@ -178,7 +178,6 @@ private:
   // Boundary particles beyond a symmetry face and their partners (MirrorPartners.hpp): the
   // partner's index, -1 for none; size 0 where the store has no such particle.
   Array<Index> mirrorPartner_;
-  SymmetryFaces<Real> mirrorFaces_{};
   Real mirrorTolerance() const { return static_cast<Real>(1e-3 * settings_.delta0); }
   Array<Mat3<Real>> gradU_;
   Array<SymTensor3<Real>> b_, bhat_;

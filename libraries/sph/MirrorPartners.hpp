@@ -23,50 +23,36 @@
 #include "parallel/Vec3.hpp"
 #include "particles/ParticleKind.hpp"
 #include "sph/CellGrid.hpp"
+#include "sph/MirrorPlanes.hpp"
 
 #include <cstdint>
 
 namespace gcsph::sph {
 
-// The symmetry faces of the box: lower[a] / upper[a] are planes where symLower[a] /
-// symUpper[a].
-template <class Real> struct SymmetryFaces {
-  Vec3<Real> lower{}, upper{};
-  bool symLower[3]{}, symUpper[3]{};
-  GCSPH_HD bool any() const
-  {
-    return symLower[0] || symLower[1] || symLower[2] || symUpper[0] || symUpper[1] || symUpper[2];
-  }
-};
+// Whether a particle of this kind can have a mirror partner (boundary particles other than
+// the symmetry layer, which lies on the planes).
+GCSPH_HD inline bool mayHaveMirrorPartner(particles::ParticleKind k)
+{
+  return k != particles::ParticleKind::fluid && k != particles::ParticleKind::symmetry;
+}
 
 template <class Real> struct FindMirrorPartner {
   parallel::Span<const particles::ParticleKind> kind;
-  parallel::Span<const Vec3<Real>> position; // sorted, as at the cell list's build
+  MirrorPlanes<Real> planes;             // its positions: sorted, as at the cell list's build
   CellGrid<Real> grid;
-  parallel::Span<const Index> cellStart;     // the cell list's, cellCount + 1
-  SymmetryFaces<Real> faces;
-  Real tolerance;                            // the largest distance of a partner from the reflection
+  parallel::Span<const Index> cellStart; // the cell list's, cellCount + 1
+  Real tolerance;                        // the largest distance of a partner from the reflection
   parallel::Span<Index> partner;
 
   GCSPH_HD void operator()(Index i) const
   {
     partner[i] = -1;
     const particles::ParticleKind k = kind[i];
-    if (k == particles::ParticleKind::fluid || k == particles::ParticleKind::symmetry)
+    if (!mayHaveMirrorPartner(k))
       return;
-    const Vec3<Real> x = position[i];
-    Vec3<Real> y = x;
-    bool beyond = false;
-    for (int a = 0; a < 3; ++a) {
-      if (faces.symLower[a] && x[a] < faces.lower[a] - tolerance) {
-        y[a] = Real(2) * faces.lower[a] - x[a];
-        beyond = true;
-      } else if (faces.symUpper[a] && x[a] > faces.upper[a] + tolerance) {
-        y[a] = Real(2) * faces.upper[a] - x[a];
-        beyond = true;
-      }
-    }
-    if (!beyond)
+    const parallel::Span<const Vec3<Real>> position = planes.positions;
+    Vec3<Real> y = position[i];
+    if (!planes.reflectIntoTheBox(y, tolerance))
       return;
     // The cells that [y - tolerance, y + tolerance] touches (at most two per axis).
     int lo[3], hi[3];

@@ -16,6 +16,7 @@
 #include "solids/SolidsDict.hpp"
 #include "solids/SolidsState.hpp"
 #include "solids/SymmetryPlaneFaces.hpp"
+#include "solids/SymmetryPlaneImages.hpp"
 #include "sph/FluidSolverSettings.hpp"
 
 #include <Eigen/Core>
@@ -33,6 +34,8 @@ struct PrismSlab {
   double density = 1250;
   bool symmetryZ = true;  // z faces symmetry (else noSlip)
   double gravity = -9.81; // along y, on the solid only
+  bool planar = false;    // planarMotion (0 0 1), as the tutorials' prism
+  bool images = false;    // the surface particles' mirror images beyond the planes (gcsphMeshSolids's)
 };
 
 inline geometry::BoxDomain slabDomain(const PrismSlab& o)
@@ -56,7 +59,7 @@ inline solids::SolidsDict slabSolidsDict(const PrismSlab& o)
   s << "gravity (0 " << o.gravity << " 0);\nbodies\n{\n    cylinder\n    {\n"
     << "        shape { type prism; sides 12; radius " << o.radius << "; length " << (o.length < 0 ? depth : o.length)
     << "; axis (0 0 1); }\n"
-    << "        density " << o.density << ";\n"
+    << "        density " << o.density << ";\n" << (o.planar ? "        planarMotion (0 0 1);\n" : "")
     << "        position (" << 0.5 * o.cellsX * o.delta0 << " " << 0.5 * o.cellsY * o.delta0 << " " << 0.5 * depth
     << ");\n    }\n}\n";
   return solids::readSolidsDict(core::Dictionary::parse(s.str(), "constant/solidsDict"), ".");
@@ -88,14 +91,23 @@ inline PrismSlabCase buildPrismSlab(const PrismSlab& o)
   s.dt = 1e-5;
   s.beta = 0.1;
   s.wallViscousTerm = sph::WallViscousTerm::fluidMean;
+  for (std::size_t f = 0; f < 6; ++f) // as gcsphSolve's (SolveControl.cpp)
+    s.symmetryFace[f] = domain.faces[f].type == geometry::FaceCondition::symmetry;
 
   const solids::PlacedBody placed(body);
   const geometry::FluidLattice lattice =
       geometry::fillFluidRegions(domain, {geometry::BoxRegion{"all", domain.min, domain.max, {}}}, o.delta0);
   const solids::FluidCarving carving = solids::carveFluid(lattice.position, {placed}, solids::fluidGap(o.delta0));
   const geometry::BoundaryLayer layer = geometry::boundaryLayer(domain, o.delta0);
-  const solids::SymmetryPlaneSampling surface =
+  solids::SymmetryPlaneSampling surface =
       solids::withoutSymmetryPlaneFaces(placed, body.shape->sampleSurface(o.delta0), domain);
+  if (o.images) { // as gcsphMeshSolids adds them (solids/SymmetryPlaneImages.hpp)
+    const geometry::SurfaceSamples images =
+        solids::symmetryPlaneImages(placed, body.body, surface, domain, s.support * o.delta0);
+    for (std::size_t i = 0; i < images.size(); ++i)
+      surface.kept.add(Eigen::Vector3d(images.position[i].x, images.position[i].y, images.position[i].z),
+                       Eigen::Vector3d(images.normal[i].x, images.normal[i].y, images.normal[i].z), 0.0);
+  }
 
   const Index nf = static_cast<Index>(lattice.position.size() - carving.removed());
   const Index nb = static_cast<Index>(layer.position.size());

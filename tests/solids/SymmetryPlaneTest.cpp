@@ -312,3 +312,49 @@ TEST(SymmetryPlaneImages, AreTheSidesSamplesWithinReachReflectedInEachPlaneWithN
       solids::withoutSymmetryPlaneFaces(placed, b.shape->sampleSurface(o.delta0), test::slabDomain(walls));
   EXPECT_EQ(solids::symmetryPlaneImages(placed, b.body, w, test::slabDomain(walls), 3 * o.delta0).size(), 0u);
 }
+
+TEST(CoupledSolver, ThePrismsMirrorImagesTakeTheirPartnersValuesAndTheFallStaysStraight)
+{
+  // The slab prism with planarMotion and gcsphMeshSolids's mirror images beyond the planes
+  // (SymmetryPlaneImages.hpp): through the solver's mirror partners (sph/MirrorPartners.hpp)
+  // every image carries exactly its partner's p and rho after the steps, and the mirror
+  // symmetric fall stays straight to round-off (with the images' own (25) it did not: the
+  // far images saw no fluid and kept p = 0, and fallbacks at some images but not at their
+  // mirror twins broke the symmetry to 7e-10 in tutorials/settlingCylinder -quick).
+  test::PrismSlab o;
+  o.planar = true;
+  o.images = true;
+  const test::PrismSlabCase c = test::buildPrismSlab(o);
+  solids::CoupledSolver<double> solver(parallel::Exec::cpu(), c.settings, c.store, c.bodies, c.gravity, 0.0);
+  double t = 0;
+  for (int k = 0; k < 20; ++k, t += c.settings.dt) {
+    solver.step(t);
+    ASSERT_FALSE(solver.checkStability().has_value()) << "step " << k + 1;
+  }
+  const auto v = solver.store().cview();
+  const double depth = o.cellsZ * o.delta0;
+  int images = 0, moving = 0;
+  for (Index i = 0; i < v.n; ++i) {
+    if (v.kind[i] != particles::ParticleKind::solidSurface || v.area[i] != 0.0)
+      continue;
+    ++images;
+    const Vec3d x = v.position[i];
+    const Vec3d y{x.x, x.y, x.z < 0 ? -x.z : 2 * depth - x.z};
+    Index partner = -1;
+    for (Index j = 0; j < v.n; ++j)
+      if (v.kind[j] == particles::ParticleKind::solidSurface && v.area[j] > 0 && norm(v.position[j] - y) < 1e-9 * o.delta0)
+        partner = j;
+    ASSERT_GE(partner, 0) << "image " << i << " at z = " << x.z;
+    EXPECT_EQ(v.p[i], v.p[partner]) << "image at z = " << x.z;
+    EXPECT_EQ(v.rho[i], v.rho[partner]);
+    moving += v.p[partner] != 0.0;
+  }
+  EXPECT_EQ(images, 2 * 12 * 3) << "three rows of 12 within R = 3 delta0 of each plane";
+  EXPECT_GT(moving, images / 2) << "the partners' pressures have moved off 0";
+  EXPECT_EQ(solver.diagnostics().boundaryFallbacks, 0) << "no image falls back";
+  const solids::RigidBodyState& s = solver.bodies()[0].state;
+  const double u = -s.velocity.y();
+  EXPECT_GT(u, 0);
+  EXPECT_LT(std::abs(s.velocity.x()), 1e-12 * u);
+  EXPECT_LT(s.angularVelocity.norm() * o.radius, 1e-12 * u);
+}

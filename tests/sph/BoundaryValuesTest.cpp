@@ -202,6 +202,7 @@ ProbeValues mirrorCase(bool mirrorX, bool mirrorZ, const std::vector<int>& plane
   for (const int axis : planes) {
     mirrors.axis[mirrors.count] = axis;
     mirrors.coordinate[mirrors.count] = 0;
+    mirrors.side[mirrors.count] = 1;
     ++mirrors.count;
   }
   mirrors.positions = c.position;

@@ -35,11 +35,14 @@ TEST_P(MirrorPartners, ImagesFindTheirPartnersAndTakeTheirValues)
   sph::PeriodicBox<double> box;
   box.lower = {0, 0, 0};
   box.length = {1, 1, 0.4};
-  sph::SymmetryFaces<double> faces;
-  faces.lower = {0, 0, 0};
-  faces.upper = {1, 1, 0.4};
-  faces.symLower[2] = true;
-  faces.symUpper[0] = true;
+  sph::MirrorPlanes<double> planes; // z = 0 (fluid above) and x = 1 (fluid below)
+  planes.count = 2;
+  planes.axis[0] = 2;
+  planes.coordinate[0] = 0;
+  planes.side[0] = 1;
+  planes.axis[1] = 0;
+  planes.coordinate[1] = 1;
+  planes.side[1] = -1;
   struct P {
     Vec3d x;
     ParticleKind kind;
@@ -87,8 +90,9 @@ TEST_P(MirrorPartners, ImagesFindTheirPartnersAndTakeTheirValues)
   parallel::gather(exec, r0.cview(), perm, rs.view());
   const auto cells = search.cellWalk(xs.cview());
   parallel::DeviceArray<Index> partner(exec.backend, n);
+  planes.positions = xs.cview();
   parallel::parallelFor(exec, n,
-                        sph::FindMirrorPartner<double>{ks.cview(), xs.cview(), cells.grid, cells.cellStart, faces, 1e-3 * d,
+                        sph::FindMirrorPartner<double>{ks.cview(), planes, cells.grid, cells.cellStart, 1e-3 * d,
                                                        partner.view()});
   parallel::DeviceArray<std::int32_t> fellBack(exec.backend, std::vector<std::int32_t>(std::size_t(n), 1));
   parallel::parallelFor(exec, n, sph::CopyFromMirrorPartner<double>{partner.cview(), ps.view(), rs.view(), fellBack.view()});
