@@ -20,7 +20,10 @@
 // with mirrors their images too: a body through a symmetry plane continues beyond it, and
 // without its images the fluid beside it near the plane was shifted towards the plane
 // (ShiftingTest: 3.0 beta |u|_max dt along z beside a body's side; measured in
-// tutorials/settlingCylinder, solids/SymmetryPlaneImages.hpp).
+// tutorials/settlingCylinder, solids/SymmetryPlaneImages.hpp). The explicit images of a
+// body's surface beyond a plane (those gcsphMeshSolids writes) are then skipped: the
+// mirrors of the particles inside the box are the same points, and summing both counted
+// the body twice beside the plane (ShiftingTest).
 // Near a boundary (a boundary neighbour j whose plane, through x_j with normal n_j, lies
 // closer than `nearDistance` to x_i) the component of delta r_i along -n_j, i.e. INTO the
 // boundary, is limited so that x_i stays `keepOff` from that plane, or removed where it is
@@ -114,6 +117,9 @@ template <class Real, class NV> struct ShiftingDisplacement {
         nearBoundary = true;
       if (in.mirrorBoxFaces && (kj == particles::ParticleKind::wall || kj == particles::ParticleKind::symmetry))
         return;
+      if (in.mirrorBoxFaces && kj == particles::ParticleKind::solidSurface && outsideTheBox(nv.positions[j]))
+        return; // a body's mirror image (SymmetryPlaneImages.hpp): its partner's images stand for it
+
       if (r2 > Real(0) && r2 < r2max)
         add(rij, r2);
       if (m.any && (kj == particles::ParticleKind::fluid || kj == particles::ParticleKind::solidSurface))
@@ -147,6 +153,16 @@ template <class Real, class NV> struct ShiftingDisplacement {
   }
 
 private:
+  // Beyond a face of a non-periodic axis (by more than 1e-6 R).
+  GCSPH_HD bool outsideTheBox(const Vec3<Real>& x) const
+  {
+    const Real tolerance = Real(1e-6) * in.supportRadius;
+    for (int a = 0; a < 3; ++a)
+      if (!in.box.periodic[a] &&
+          (x[a] < in.box.lower[a] - tolerance || x[a] > in.box.lower[a] + in.box.length[a] + tolerance))
+        return true;
+    return false;
+  }
   // The faces of the non-periodic axes within R of x_i, and x_i mirrored in each: per axis
   // a not reflected, reflected in its lower face (lo[a] = 2 lower - x_i) or in its upper
   // one (hi[a]); both only where the box is thinner than 2R on that axis.

@@ -40,6 +40,14 @@ parallel::DeviceArray<Vec3d> displacement(const test::PreparedParticles& pp, dou
 // near-face filter and no cell walk; then the limit at the near boundaries in ascending
 // index (the order of the list). Also the scale of the sum, factor rbar^2 sum 1/r^2, against
 // which round-off is judged.
+bool outsideTheBox(const Vec3d& x, const sph::PeriodicBox<double>& box)
+{
+  for (int a = 0; a < 3; ++a)
+    if (!box.periodic[a] && (x[a] < box.lower[a] - 1e-9 || x[a] > box.upper()[a] + 1e-9))
+      return true;
+  return false;
+}
+
 struct ReferenceShift {
   Vec3d d;
   double scale = 0;
@@ -67,6 +75,8 @@ ReferenceShift bruteForceShift(const test::PreparedParticles& pp, Index i, doubl
   for (Index k = 0; k < pp.store.size(); ++k) {
     const ParticleKind kk = c.kind[k];
     const bool boxFace = kk == ParticleKind::wall || kk == ParticleKind::symmetry;
+    if (mirrorBox && kk == ParticleKind::solidSurface && outsideTheBox(c.position[k], *mirrorBox))
+      continue; // an explicit image: the mirrors of its partner inside stand for it
     if (k != i && !(mirrorBox && boxFace))
       add(box.minimumImage(xi - c.position[k]));
     if (!mirrorBox || (kk != ParticleKind::fluid && kk != ParticleKind::solidSurface))
@@ -151,6 +161,32 @@ double worstFluidShift(const test::PreparedParticles& pp, const parallel::Device
     if (pp.store.cview().kind[i] == particles::ParticleKind::fluid)
       worst = std::max(worst, norm(shift.view()[i]) / factor);
   return worst;
+}
+
+// A body's side spanning a slab between two symmetry planes (the settling cylinder's
+// prism): a column of solid-surface particles, 10 rows along y by 4 layers along z, on the
+// fill's lattice rows moved 0.3 delta0 along x.
+geometry::BoxDomain surfaceColumnSlab()
+{
+  geometry::BoxDomain slab = test::boxDomain({0, 0, 0}, {1, 1, 0.4}, geometry::FaceCondition::noSlip);
+  slab.faces[2].type = slab.faces[3].type = geometry::FaceCondition::periodic;
+  slab.faces[4].type = slab.faces[5].type = geometry::FaceCondition::symmetry;
+  return slab;
+}
+test::Store surfaceColumnStore(const geometry::BoxDomain& slab)
+{
+  test::Store s = test::boxStore(slab, delta0, 1000);
+  auto v = s.view();
+  Index surface = 0;
+  for (Index i = 0; i < s.size(); ++i)
+    if (v.kind[i] == particles::ParticleKind::fluid && v.position[i].x > 0.4 && v.position[i].x < 0.5) {
+      v.kind[i] = particles::ParticleKind::solidSurface; // off the lattice: the fluid feels it
+      v.normal[i] = Vec3d{-1, 0, 0};
+      v.position[i].x += 0.3 * delta0;
+      ++surface;
+    }
+  EXPECT_EQ(surface, 10 * 4) << "one column: 10 rows along y by 4 layers";
+  return s;
 }
 
 } // namespace
@@ -359,20 +395,8 @@ TEST(Shifting, SurfaceParticlesAreMirroredTooSoABodyThroughASymmetryPlaneGetsNoN
   // would otherwise see surface particles on its side of the plane and none beyond it, and
   // be shifted towards the plane (measured there before: a 3-D motion grew from the planes
   // beside the prism). Also the list walk against the brute force with surface particles.
-  geometry::BoxDomain slab = test::boxDomain({0, 0, 0}, {1, 1, 0.4}, geometry::FaceCondition::noSlip);
-  slab.faces[2].type = slab.faces[3].type = geometry::FaceCondition::periodic;
-  slab.faces[4].type = slab.faces[5].type = geometry::FaceCondition::symmetry;
-  test::Store s = test::boxStore(slab, delta0, 1000);
-  auto v = s.view();
-  Index surface = 0;
-  for (Index i = 0; i < s.size(); ++i)
-    if (v.kind[i] == particles::ParticleKind::fluid && v.position[i].x > 0.4 && v.position[i].x < 0.5) {
-      v.kind[i] = particles::ParticleKind::solidSurface; // off the lattice: the fluid feels it
-      v.normal[i] = Vec3d{-1, 0, 0};
-      v.position[i].x += 0.3 * delta0;
-      ++surface;
-    }
-  ASSERT_EQ(surface, 10 * 4) << "one column: 10 rows along y by 4 layers";
+  const geometry::BoxDomain slab = surfaceColumnSlab();
+  test::Store s = surfaceColumnStore(slab);
   const sph::PeriodicBox<double> box = test::periodicBox(slab);
   const test::PreparedParticles pp(std::move(s), box, delta0);
   const double factor = 1e-5;
@@ -390,4 +414,64 @@ TEST(Shifting, SurfaceParticlesAreMirroredTooSoABodyThroughASymmetryPlaneGetsNoN
   EXPECT_LT(worstZ, 1e-10) << "the images of the surface particles complete the lattice along z";
   EXPECT_GT(largestX, 1e-3) << "the column, off the lattice, must shift its fluid neighbours";
   EXPECT_LT(compareWithBruteForce(pp, factor, delta0, &box).worst, 1e-12);
+}
+
+// The same column with its explicit mirror images beyond the planes within R (as
+// gcsphMeshSolids writes them, solids/SymmetryPlaneImages.hpp): the shift is the one
+// without them (the mirrors of the column inside the box are those points already; summing
+// both counted the body twice beside the planes: the x-shift of its fluid neighbours
+// doubled).
+TEST(Shifting, ABodysExplicitMirrorImagesAreNotCountedTwice)
+{
+  const geometry::BoxDomain slab = surfaceColumnSlab();
+  const test::Store plain = surfaceColumnStore(slab);
+  const auto c = plain.cview();
+  std::vector<Index> column;
+  std::vector<Vec3d> images;
+  for (Index i = 0; i < plain.size(); ++i)
+    if (c.kind[i] == particles::ParticleKind::solidSurface)
+      for (const double z : {-c.position[i].z, 0.8 - c.position[i].z})
+        if (std::abs(z - 0.2) < 0.2 + 3 * delta0) {
+          column.push_back(i);
+          images.push_back({c.position[i].x, c.position[i].y, z});
+        }
+  ASSERT_EQ(images.size(), 2u * 10 * 3) << "3 of the 4 layers lie within R = 3 delta0 of each plane";
+  const Index n = plain.size(), m = static_cast<Index>(images.size());
+  test::Store withImages(parallel::Backend::cpu, n + m);
+  auto w = withImages.view();
+  for (Index k = 0; k < n + m; ++k) {
+    const Index i = k < n ? k : column[std::size_t(k - n)];
+    w.position[k] = k < n ? c.position[i] : images[std::size_t(k - n)];
+    w.velocity[k] = c.velocity[i];
+    w.rho[k] = c.rho[i];
+    w.p[k] = c.p[i];
+    w.mass[k] = c.mass[i];
+    w.kind[k] = c.kind[i];
+    w.normal[k] = c.normal[i];
+    w.area[k] = k < n ? c.area[i] : 0.0;
+    w.bodyId[k] = c.bodyId[i];
+  }
+  const sph::PeriodicBox<double> box = test::periodicBox(slab);
+  const test::PreparedParticles a(test::Store(plain, parallel::Backend::cpu), box, delta0);
+  const test::PreparedParticles b(std::move(withImages), box, delta0);
+  const double factor = 1e-5;
+  const auto shiftA = displacement(a, factor, delta0, &box), shiftB = displacement(b, factor, delta0, &box);
+  // The fluid particles by position (the two sorts order them alike: same cells, same order).
+  std::vector<std::pair<Vec3d, Vec3d>> fa, fb;
+  for (Index i = 0; i < a.store.size(); ++i)
+    if (a.store.cview().kind[i] == particles::ParticleKind::fluid)
+      fa.push_back({a.store.cview().position[i], shiftA.view()[i]});
+  for (Index i = 0; i < b.store.size(); ++i)
+    if (b.store.cview().kind[i] == particles::ParticleKind::fluid)
+      fb.push_back({b.store.cview().position[i], shiftB.view()[i]});
+  ASSERT_EQ(fa.size(), fb.size());
+  double worst = 0, largest = 0;
+  for (std::size_t k = 0; k < fa.size(); ++k) {
+    ASSERT_EQ(fa[k].first, fb[k].first);
+    worst = std::max(worst, norm(fa[k].second - fb[k].second) / factor);
+    largest = std::max(largest, norm(fa[k].second) / factor);
+  }
+  EXPECT_LT(worst, 1e-12 * std::max(largest, 1.0));
+  EXPECT_GT(largest, 1e-3);
+  EXPECT_LT(compareWithBruteForce(b, factor, delta0, &box).worst, 1e-12);
 }
