@@ -1,5 +1,5 @@
 gcsph_add_library(geometry
-  SOURCES BoxDomain.cpp BoxDomainReader.cpp BoxLattice.cpp LatticeDisorder.cpp SupportRadius.cpp
+  SOURCES BoxDomain.cpp BoxDomainReader.cpp BoxLattice.cpp WallImages.cpp LatticeDisorder.cpp SupportRadius.cpp
           MassProperties.cpp Shape.cpp PlanarPolygon.cpp PolygonClipping.cpp PolygonSampling.cpp
           PolyhedronMassProperties.cpp ConvexPolyhedron.cpp PolyhedronBuilders.cpp Sphere.cpp
           ConvexOverlap.cpp CompoundShape.cpp CompoundBuilders.cpp

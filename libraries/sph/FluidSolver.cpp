@@ -70,9 +70,10 @@ struct CountInt {
 struct CountUncoveredFlag {
   parallel::Span<const std::int32_t> flags, covered;
   std::int32_t bit;
+  parallel::Span<const Index> mirrorPartner; // empty: none; an image (partner >= 0) does not count
   GCSPH_HD Index operator()(Index i) const
   {
-    if (coveredAt(covered, i))
+    if (coveredAt(covered, i) || (mirrorPartner.size() > 0 && mirrorPartner[i] >= 0))
       return 0;
     return (bit == 0 ? flags[i] != 0 : (flags[i] & bit) != 0) ? 1 : 0;
   }
@@ -250,8 +251,10 @@ FluidSolver<Real>::FluidSolver(const parallel::Exec& exec, const FluidSolverSett
       Vec3<Real> y = positions[i];
       beyond = mayHaveMirrorPartner(kinds[i]) && planes.reflectIntoTheBox(y, mirrorTolerance());
     }
-    if (beyond)
+    if (beyond) {
       mirrorPartner_ = Array<Index>(exec_.backend, n);
+      mirrorFlips_ = Array<std::int32_t>(exec_.backend, n);
+    }
   }
   // A list with a skin is rebuilt before any particle has moved half of it (a margin of
   // 1e-3 of the skin for the rounding of the distances against R + s and R).
@@ -324,6 +327,9 @@ template <class Real> template <class NV> void FluidSolver<Real>::evaluateRatesO
   timer_.mark("grad p, a, L1 (14)");
   pressureGradient<Real>(exec_, kernel_, nv, fields, PressureGradientInputs<Real>{c.kind, c.rho, c.p, Gamma != Real(0)},
                          all, PressureGradientOutput<Real>{gradP_.view(), accel_.view(), l1_.view()});
+  if (mirrorPartner_.size() > 0 && Gamma != Real(0))  // L2 reads a at every neighbour, images too
+    parallel::parallelFor(exec_, n,
+                          CopyMirroredAcceleration<Real>{mirrorPartner_.cview(), mirrorFlips_.cview(), accel_.view()});
   timer_.mark("continuity (12)/(14): L2");
   continuityRate<Real>(exec_, kernel_, nv, fields,
                        ContinuityRateInputs<Real>{c.kind, c.rho, gradU_.cview(), accel_.cview(), l1_.cview(), Gamma,
@@ -331,6 +337,32 @@ template <class Real> template <class NV> void FluidSolver<Real>::evaluateRatesO
                        all, drhodt_.view());
   timer_.mark("momentum (13)");
   parallel::parallelFor(exec_, n, MomentumRate<Real>{c.kind, accel_.cview(), lapU_.cview(), nu, g, dudt_.view()});
+}
+
+// At the first list: every boundary particle beyond a symmetry face found its partner (an
+// image without one would keep its own (25), summed over a cut support: MirrorPartners.hpp).
+// The partners of rigid images stay found (they move as the partners do).
+template <class Real> void FluidSolver<Real>::checkMirrorPartners() const
+{
+  const auto partner = mirrorPartner_.toHost();
+  const auto kinds = store_.kind().toHost();
+  const auto positions = store_.position().toHost();
+  const MirrorPlanes<Real> planes = mirrorPlanes({});
+  for (std::size_t i = 0; i < partner.size(); ++i) {
+    Vec3<Real> y = positions[i];
+    if (partner[i] >= 0 || !mayHaveMirrorPartner(kinds[i]) || !planes.reflectIntoTheBox(y, mirrorTolerance()))
+      continue;
+    const char* kind = kinds[i] == ParticleKind::wall ? "wall" : "solidSurface";
+    std::ostringstream os;
+    os << "fluid solver: the " << kind << " particle at (" << positions[i].x << " "
+       << positions[i].y << " " << positions[i].z << ") lies beyond a symmetry face of the box, but no "
+       << kind << " particle lies at its mirror image (" << y.x << " " << y.y << " " << y.z
+       << ") within " << mirrorTolerance()
+       << ": a particle beyond a symmetry face must be the image of one inside (gcsphFillFluid and gcsphMeshSolids "
+          "make them); re-run them with the case's current system/particleDict, system/sphSchemes and "
+          "constant/boundaryConditions";
+    throw core::Error(os.str());
+  }
 }
 
 template <class Real>
@@ -407,7 +439,10 @@ template <class Real> void FluidSolver<Real>::buildNeighbours()
       const CellWalkView<Real> cells = search_.cellWalk(positions);
       parallel::parallelFor(exec_, store_.size(),
                             FindMirrorPartner<Real>{store_.kind().cview(), mirrorPlanes(positions), cells.grid,
-                                                    cells.cellStart, mirrorTolerance(), mirrorPartner_.view()});
+                                                    cells.cellStart, mirrorTolerance(), mirrorPartner_.view(),
+                                                    mirrorFlips_.view()});
+      if (listBuilds_ == 1)
+        checkMirrorPartners();
     }
   }
   correctionsOfThisStep_ = false;  // the step's first evaluation of F builds B, Bhat and V
@@ -584,12 +619,17 @@ template <class Real> FluidSolverDiagnostics FluidSolver<Real>::diagnostics()
   }
   // The fallbacks of the last evaluation of F, counted from its flags now (not at every
   // stage: no host round trip there).
-  // Covered symmetry particles stand for the solid (their values are its surface's): their
-  // own corrections and (27) do not count.
+  // Covered symmetry particles stand for the solid (their values are its surface's), and
+  // mirror images beyond the symmetry planes take their partners' (MirrorPartners.hpp):
+  // their own corrections and (25), (27) do not count (an image far beyond a plane has few
+  // neighbours: 168 B fallbacks among the 624 wall images of settlingCylinder -quick).
   const auto cov = covered_.cview();
-  d.fallbacksB = parallel::reduceSum<Index>(exec_, n, CountUncoveredFlag{flags_.cview(), cov, fallbackFlagB}, ws_);
-  d.fallbacksBhat = parallel::reduceSum<Index>(exec_, n, CountUncoveredFlag{flags_.cview(), cov, fallbackFlagBhat}, ws_);
-  d.boundaryFallbacks = parallel::reduceSum<Index>(exec_, n, CountUncoveredFlag{boundaryFellBack_.cview(), cov, 0}, ws_);
+  const auto partner = mirrorPartner_.cview();
+  d.fallbacksB = parallel::reduceSum<Index>(exec_, n, CountUncoveredFlag{flags_.cview(), cov, fallbackFlagB, partner}, ws_);
+  d.fallbacksBhat =
+      parallel::reduceSum<Index>(exec_, n, CountUncoveredFlag{flags_.cview(), cov, fallbackFlagBhat, partner}, ws_);
+  d.boundaryFallbacks =
+      parallel::reduceSum<Index>(exec_, n, CountUncoveredFlag{boundaryFellBack_.cview(), cov, 0, partner}, ws_);
   if (cov.size() > 0)
     d.coveredSymmetry = parallel::reduceSum<Index>(exec_, n, CountInt{cov}, ws_);
   // Each slot of intervened_ adds up the interventions of whatever particle sat there (the

@@ -33,7 +33,8 @@
 //   fluid-side B accumulated in that pass (FluidSideCorrection.hpp), then boundary particles
 //   beyond a symmetry plane take their mirror partner's p and rho (MirrorPartners.hpp; the
 //   map is made with the list); grad^c p and a = grad^c p / rho
-//   for all, with L1 of (14) for the fluid (PressureGradient.hpp); then for the fluid d rho/dt
+//   for all, with L1 of (14) for the fluid (PressureGradient.hpp), the images' a then their
+//   partners', reflected (with Gamma > 0: L2 reads it); then for the fluid d rho/dt
 //   by (14) (Gamma = 0: (12)) and du/dt by (13).
 // Boundary velocities of walls are what the store holds (0 or the lid velocity, from the
 // time folder); the solver never changes them.
@@ -101,6 +102,9 @@ public:
   typename Store::View fields() { return store_.view(); }
   const CsrNeighbourView<Real>& neighbours() const { return nv_; }
   parallel::Span<const Mat3<Real>> velocityGradient() const { return gradU_.cview(); }
+  // a = grad^c p / rho of every particle from the last evaluateRates() (the mirror images':
+  // their partners', reflected, where Gamma > 0).
+  parallel::Span<const Vec3<Real>> acceleration() const { return accel_.cview(); }
   const PeriodicBox<Real>& box() const { return box_; }
   // The boundary acceleration (du/dt)_i of (25), one entry per particle in the store's
   // order (size 0, i.e. zero everywhere, until useWallAcceleration()). The caller fills it
@@ -178,6 +182,8 @@ private:
   // Boundary particles beyond a symmetry face and their partners (MirrorPartners.hpp): the
   // partner's index, -1 for none; size 0 where the store has no such particle.
   Array<Index> mirrorPartner_;
+  Array<std::int32_t> mirrorFlips_; // the axes along which each image's reflection flips vectors
+  void checkMirrorPartners() const; // at the first list: every particle beyond a plane has one
   Real mirrorTolerance() const { return static_cast<Real>(1e-3 * settings_.delta0); }
   Array<Mat3<Real>> gradU_;
   Array<SymTensor3<Real>> b_, bhat_;

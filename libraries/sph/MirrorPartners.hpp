@@ -12,11 +12,16 @@
 //                       face of the box (on any axis, by more than a rounding tolerance),
 //                       the particle of the same kind at its reflection (within `tolerance`),
 //                       found in the cell list's cells around that point; -1 for none;
+//                       with the axes along which the reflection flips vectors (flips);
 //   CopyFromMirrorPartner  after each stage's boundary values: p and rho of the partner
 //                       (the partner lies inside the box, so no copy reads another image),
-//                       and the image's fallback flag cleared (it did not fall back).
-// Velocities are not copied: an image's comes from its own rigid-body kinematics (33),
-// exact for the bodies SymmetryPlaneImages.hpp makes images of.
+//                       and the image's fallback flag cleared (it did not fall back);
+//   CopyMirroredAcceleration  after each stage's pressure gradient: a = grad^c p / rho of
+//                       the partner, reflected, which the fluid's L2 of (14) reads at every
+//                       neighbour (ContinuityRate.hpp): an image's own, from a support mostly
+//                       beyond the fluid, is one-sided or (where B fell back) raw.
+// Velocities are not copied: an image's comes from its own rigid-body kinematics (33) or,
+// for a wall's, from the fill (the wall's velocity reflected), exact either way.
 #include "parallel/Index.hpp"
 #include "parallel/Macros.hpp"
 #include "parallel/Span.hpp"
@@ -43,17 +48,21 @@ template <class Real> struct FindMirrorPartner {
   parallel::Span<const Index> cellStart; // the cell list's, cellCount + 1
   Real tolerance;                        // the largest distance of a partner from the reflection
   parallel::Span<Index> partner;
+  parallel::Span<std::int32_t> flips;    // bit a: the reflection flips component a (MirrorPlanes.hpp)
 
   GCSPH_HD void operator()(Index i) const
   {
     partner[i] = -1;
+    flips[i] = 0;
     const particles::ParticleKind k = kind[i];
     if (!mayHaveMirrorPartner(k))
       return;
     const parallel::Span<const Vec3<Real>> position = planes.positions;
     Vec3<Real> y = position[i];
-    if (!planes.reflectIntoTheBox(y, tolerance))
+    unsigned odd = 0;
+    if (!planes.reflectIntoTheBox(y, tolerance, &odd))
       return;
+    flips[i] = static_cast<std::int32_t>(odd);
     // The cells that [y - tolerance, y + tolerance] touches (at most two per axis).
     int lo[3], hi[3];
     for (int a = 0; a < 3; ++a) {
@@ -90,6 +99,24 @@ template <class Real> struct CopyFromMirrorPartner {
     p[i] = p[j];
     rho[i] = rho[j];
     fellBack[i] = 0;
+  }
+};
+
+template <class Real> struct CopyMirroredAcceleration {
+  parallel::Span<const Index> partner;
+  parallel::Span<const std::int32_t> flips;
+  parallel::Span<Vec3<Real>> accel;
+
+  GCSPH_HD void operator()(Index i) const
+  {
+    const Index j = partner[i];
+    if (j < 0)
+      return;
+    Vec3<Real> a = accel[j];
+    for (int c = 0; c < 3; ++c)
+      if (flips[i] & (1 << c))
+        a[c] = -a[c];
+    accel[i] = a;
   }
 };
 

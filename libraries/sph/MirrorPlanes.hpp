@@ -17,18 +17,31 @@ template <class Real> struct MirrorPlanes {
   Real side[6]{}; // +1: the fluid at x[axis] > coordinate; -1: below it
   parallel::Span<const Vec3<Real>> positions{}; // of every particle, as the neighbour list's
 
-  // Reflects y into the fluid's side of every plane it lies beyond by more than tolerance
-  // (in each of them, in the planes' order); whether it lay beyond any.
-  GCSPH_HD bool reflectIntoTheBox(Vec3<Real>& y, Real tolerance) const
+  // Reflects y into the fluid's side of every plane it lies beyond by more than tolerance,
+  // again until it lies beyond none (an image of an image in a slab thinner than the
+  // support, geometry/WallImages.hpp, needs two reflections; at most 8 passes); whether it
+  // lay beyond any. flips (if given): bit a set where an odd number of the reflections was
+  // along axis a (a vector's component a then changes sign between y and the result).
+  GCSPH_HD bool reflectIntoTheBox(Vec3<Real>& y, Real tolerance, unsigned* flips = nullptr) const
   {
     bool beyond = false;
-    for (int m = 0; m < count; ++m) {
-      const int a = axis[m];
-      if ((y[a] - coordinate[m]) * side[m] < -tolerance) {
-        y[a] = Real(2) * coordinate[m] - y[a];
-        beyond = true;
+    unsigned odd = 0;
+    for (int pass = 0; pass < 8; ++pass) {
+      bool moved = false;
+      for (int m = 0; m < count; ++m) {
+        const int a = axis[m];
+        if ((y[a] - coordinate[m]) * side[m] < -tolerance) {
+          y[a] = Real(2) * coordinate[m] - y[a];
+          odd ^= 1u << a;
+          moved = true;
+        }
       }
+      if (!moved)
+        break;
+      beyond = true;
     }
+    if (flips)
+      *flips = odd;
     return beyond;
   }
 };

@@ -1,5 +1,6 @@
 gcsph_add_test(geometryTests
   SOURCES BoxLatticeTest.cpp
+          WallImagesTest.cpp
           SupportRadiusTest.cpp
           LatticeDisorderTest.cpp
           MassPropertiesTest.cpp

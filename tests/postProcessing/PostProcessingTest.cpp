@@ -1,5 +1,6 @@
 // gcsphSample, gcsphCompareLines and gcsphToVTK through their command lines. The case is
-// tutorials/cavity at delta0 = 0.05 (800 fluid + 1136 boundary particles) filled by
+// tutorials/cavity at delta0 = 0.05 (800 fluid + 1136 boundary particles + 672 wall images
+// beyond the symmetry z planes) filled by
 // gcsphFillFluid; times 0 and 0.5 get linear fields U = a + G x, p = c + g.x in both
 // clouds, so the corrected interpolation must return them exactly (1e-10) anywhere in the
 // box, walls and corners included.
@@ -156,7 +157,7 @@ TEST_F(PostProcessing, SampleParticleSetListsTheParticlesInItsBox)
   EXPECT_NE(r.output.find("no particle in the box"), std::string::npos) << r.output;
   const io::Table t = io::readTable(caseDir / "postProcessing/sample/0.5/slab.xy");
   EXPECT_EQ(t.columns, (std::vector<std::string>{"x", "y", "z", "kind", "Ux", "Uy", "Uz", "p"}));
-  // The particles with z <= 0.05, fluid then boundary in file order, by brute force.
+  // The particles with 0 <= z <= 0.05, fluid then boundary in file order, by brute force.
   std::vector<core::Vector> expected;
   std::vector<int> expectedKind;
   for (const char* cloud : {"fluid", "boundary"}) {
@@ -164,7 +165,7 @@ TEST_F(PostProcessing, SampleParticleSetListsTheParticlesInItsBox)
     const auto x = core::readVectorField(dir / "positions");
     const auto kind = core::readLabelField(dir / "kind");
     for (std::size_t i = 0; i < x.size(); ++i)
-      if (x[i][2] <= 0.05) {
+      if (x[i][2] >= 0 && x[i][2] <= 0.05) {
         expected.push_back(x[i]);
         expectedKind.push_back(kind[i]);
       }
@@ -312,7 +313,7 @@ TEST_F(PostProcessing, ToVTK)
   reader->SetFileName((caseDir / "VTK" / (name + "_1.vtp")).c_str());
   reader->Update();
   vtkPolyData* poly = reader->GetOutput();
-  ASSERT_EQ(poly->GetNumberOfPoints(), 1936);
+  ASSERT_EQ(poly->GetNumberOfPoints(), 2608);
   for (const char* f : {"U", "p", "rho", "mass", "kind", "n", "dS", "bodyId", "cloud"})
     EXPECT_NE(poly->GetPointData()->GetArray(f), nullptr) << f;
   double worst = 0;

@@ -133,7 +133,8 @@ check "six bodies, sampled areas within 1 % of the exact" $?
 # Without constant/solidsDict the fill is what it was before solids existed: the files
 # and the log of tests/preProcessing/sphereInBox.fluidOnly.* (gcsphFillFluid of main at
 # 2caf4e4, before this change; the log's settings table has since gained the defaulted
-# fluidRegions/all/packing, disorder and disorderSeed of issue 8, the files are unchanged).
+# fluidRegions/all/packing, disorder and disorderSeed of issue 8 and wallImages, the files
+# are unchanged: the box has no symmetry face).
 newCase; rm "$work/c/constant/solidsDict"
 "$fill" -case "$work/c" -noBanner > "$work/log" 2>&1; check "fluid-only fill runs" $?
 (cd "$work/c/0" && find . -type f | sort | xargs md5sum) | diff - "$here/sphereInBox.fluidOnly.md5" > /dev/null

@@ -66,9 +66,13 @@ entries "$f/positions" | awk $vars "$sdist"'{ if (sd($1, $2, $3) < d / 2 - 1e-9 
 check "no fluid particle inside the prism or closer than delta0/2" $?
 kinds=$(entries "$b/kind" | sort | uniq -c | awk '{ printf "%s:%s ", $2, $1 }')
 nSolid=$(grep -oE "^  solid +[0-9]+" "$work/c/log.gcsphFillFluid" | awk '{ print $2 }')
-wall=$((2 * (ny + 2) * (nz + 2) + 2 * nx * (nz + 2))); sym=$((2 * nx * ny))
-[ "$kinds" = "1:$wall 2:$sym 3:$nSolid " ]
-check "wall 2(ny+2)(nz+2) + 2 nx (nz+2) = $wall, symmetry 2 nx ny = $sym, solid $nSolid ($kinds)" $?
+# The walls' faces, and the images of their sites within R = 3 delta0 beyond each symmetry z
+# plane (geometry/WallImages.hpp): 3 layers beyond each of the two planes, under each
+# column of the 2 (ny + 2) + 2 nx wall sites of a z level.
+wall=$((2 * (ny + 2) * (nz + 2) + 2 * nx * (nz + 2))); images=$((6 * (2 * (ny + 2) + 2 * nx))); sym=$((2 * nx * ny))
+[ "$kinds" = "1:$((wall + images)) 2:$sym 3:$nSolid " ] &&
+    grep -q "wall images beyond the symmetry faces $images " "$work/c/log.gcsphFillFluid"
+check "wall 2(ny+2)(nz+2) + 2 nx (nz+2) = $wall and $images images, symmetry 2 nx ny = $sym, solid $nSolid ($kinds)" $?
 paste <(entries "$b/kind") <(entries "$b/positions") <(entries "$b/n") <(entries "$b/dS") <(entries "$b/bodyId") |
     awk $vars "$sdist"'$1 == 3 {
         # The mirror images beyond the planes (dS = 0, solids/SymmetryPlaneImages.hpp): on the

@@ -7,9 +7,13 @@
 // round-off; B and Bhat once per step move the run by under 1 % of its time-step error; the
 // kernels specialised on a box without periodic axes give the general
 // path's run bit for bit, and so do the two layouts of the neighbour list; a boundary pressure past the tensile limit of (4) stops the run naming that
-// particle; a symmetry particle in the covered mask keeps its values, which enter the sums.
+// particle; a symmetry particle in the covered mask keeps its values, which enter the sums;
+// the wall sites' images beyond the symmetry faces (geometry/WallImages.hpp) carry their
+// partners' p, rho and (reflected) a through the steps, and an image without a partner stops the solver
+// at its first list, naming it.
 #include "FluidStepTestSupport.hpp"
 #include "common/Backends.hpp"
+#include "core/Error.hpp"
 #include "sph/EquationOfState.hpp"
 #include "sph/FluidSolver.hpp"
 #include "sph/TimeStepControl.hpp"
@@ -19,6 +23,7 @@
 #include <cstring>
 #include <gtest/gtest.h>
 #include <optional>
+#include <string>
 #include <vector>
 
 using namespace gcsph;
@@ -503,6 +508,77 @@ TEST_P(FluidStep, ACoveredSymmetryParticleKeepsItsValuesInTheSums)
   run(false, true, 1.01 * pMin, &stop);
   ASSERT_TRUE(stop.has_value()) << "the same particle uncovered must stop the run";
   EXPECT_EQ(stop->reason, "cavitation");
+}
+
+// The quick cavity's slab (2 delta0 between symmetry z faces, R = 3 delta0: images of
+// images) with the wall images gcsphFillFluid writes: after 20 steps each image has the p
+// and rho of the wall particle at its reflection into the box (its own (25) would differ:
+// a cut support), the run is stable, and the lid drives the flow.
+TEST_P(FluidStep, WallImagesCarryTheirPartnersValues)
+{
+  const double delta0 = 0.05;
+  const geometry::BoxDomain d = test::cavity({1, 1, 0.1});
+  const sph::FluidSolverSettings s = test::cavitySettings(d, delta0);
+  sph::FluidSolver<double> solver(exec(), s, test::boxStore(d, delta0, 1000, {}, s.support * delta0));
+  for (int k = 0; k < 20; ++k) {
+    solver.step();
+    const auto bad = solver.checkStability();
+    ASSERT_FALSE(bad.has_value()) << "step " << k + 1 << ": " << bad->reason << " at particle " << bad->particle;
+  }
+  const test::Store h(solver.store(), parallel::Backend::cpu);
+  const auto c = h.cview();
+  const auto a = solver.acceleration();
+  std::vector<Vec3d> accel(a.size());
+  parallel::copyBytes(parallel::Backend::cpu, accel.data(), exec().backend, a.data(), a.size() * sizeof(Vec3d));
+  int images = 0;
+  for (Index i = 0; i < h.size(); ++i) {
+    const Vec3d x = c.position[i];
+    if (c.kind[i] != particles::ParticleKind::wall || (x.z > -1e-9 && x.z < 0.1 + 1e-9))
+      continue;
+    ++images;
+    Vec3d y = x; // unfolded into the slab: reflected in z = 0 and z = 0.1 until inside
+    int reflections = 0;
+    while (y.z < -1e-9 || y.z > 0.1 + 1e-9) {
+      y.z = y.z < 0 ? -y.z : 0.2 - y.z;
+      ++reflections;
+    }
+    Index j = -1;
+    for (Index k = 0; k < h.size() && j < 0; ++k)
+      if (c.kind[k] == particles::ParticleKind::wall && norm(c.position[k] - y) < 1e-9)
+        j = k;
+    ASSERT_GE(j, 0) << "no partner for the image at " << x.x << " " << x.y << " " << x.z;
+    EXPECT_EQ(c.p[i], c.p[j]) << "image at " << x.x << " " << x.y << " " << x.z;
+    EXPECT_EQ(c.rho[i], c.rho[j]);
+    // a = grad^c p / rho, read by L2 of (14) at every neighbour: the partner's, reflected.
+    const Vec3d aj = accel[std::size_t(j)];
+    EXPECT_EQ(accel[std::size_t(i)], (Vec3d{aj.x, aj.y, reflections % 2 ? -aj.z : aj.z}));
+  }
+  EXPECT_EQ(images, 672);
+  EXPECT_GT(maxFluidSpeed(h), 0.02);
+}
+
+TEST_P(FluidStep, AWallImageWithoutAPartnerIsNamed)
+{
+  const double delta0 = 0.05;
+  const geometry::BoxDomain d = test::cavity({1, 1, 0.1});
+  const sph::FluidSolverSettings s = test::cavitySettings(d, delta0);
+  test::Store store = test::boxStore(d, delta0, 1000, {}, s.support * delta0);
+  auto v = store.view();
+  Index image = -1;
+  for (Index i = 0; i < store.size() && image < 0; ++i)
+    if (v.kind[i] == particles::ParticleKind::wall && v.position[i].z < -0.01)
+      image = i;
+  ASSERT_GE(image, 0);
+  v.position[image].x += 0.1 * delta0; // its reflection now meets no wall particle
+  try {
+    sph::FluidSolver<double> solver(exec(), s, store);
+    solver.step();
+    FAIL() << "an image without a partner must stop the solver";
+  } catch (const core::Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("lies beyond a symmetry face"), std::string::npos) << what;
+    EXPECT_NE(what.find("mirror image"), std::string::npos) << what;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, FluidStep, ::testing::ValuesIn(test::allBackends()), test::backendParamName);

@@ -4,6 +4,7 @@
 // neighbour list, volumes and correction tensors (the state one evaluation of F sees).
 #include "geometry/BoxDomain.hpp"
 #include "geometry/BoxLattice.hpp"
+#include "geometry/WallImages.hpp"
 #include "parallel/DeviceArray.hpp"
 #include "parallel/DeviceMemory.hpp"
 #include "parallel/Exec.hpp"
@@ -34,11 +35,16 @@ inline geometry::BoxDomain boxDomain(Vec3d lower, Vec3d upper, geometry::FaceCon
 }
 
 // Fluid filling the whole box (velocity u), then the boundary layer; rho = rho0, p = 0.
-inline Store boxStore(const geometry::BoxDomain& domain, double delta0, double rho0, Vec3d u = {})
+// wallImageReach > 0: the layer followed by the wall sites' images within that reach beyond
+// the symmetry faces, as gcsphFillFluid writes them (geometry/WallImages.hpp).
+inline Store boxStore(const geometry::BoxDomain& domain, double delta0, double rho0, Vec3d u = {},
+                      double wallImageReach = 0)
 {
   const geometry::FluidLattice fluid =
       geometry::fillFluidRegions(domain, {geometry::BoxRegion{"all", domain.min, domain.max, u}}, delta0);
-  const geometry::BoundaryLayer layer = geometry::boundaryLayer(domain, delta0);
+  const geometry::BoundaryLayer faces = geometry::boundaryLayer(domain, delta0);
+  const geometry::BoundaryLayer layer =
+      wallImageReach > 0 ? geometry::withWallImages(domain, faces, wallImageReach) : faces;
   const Index nf = static_cast<Index>(fluid.position.size());
   const Index nb = static_cast<Index>(layer.position.size());
   Store s(parallel::Backend::cpu, nf + nb);

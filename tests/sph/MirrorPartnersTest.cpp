@@ -2,8 +2,10 @@
 // (sph/MirrorPartners.hpp), on every back-end: each image finds the particle of its kind
 // at its reflection through the cell list after a sort (also across the edge of two
 // planes), none is found for an image without one or with a partner of another kind, and
-// the copy gives the image the partner's p and rho and clears its fallback flag, touching
-// nothing else. A kernel source: the functors run on the back-end.
+// the copy gives the image the partner's p and rho and clears its fallback flag, and the
+// partner's acceleration reflected along the flipped axes, touching nothing else; in a slab thinner than the support (symmetry faces z = 0 and z = T) an
+// image of an image finds the particle inside the box, not the image it reflects to first.
+// A kernel source: the functors run on the back-end.
 #include "common/Backends.hpp"
 #include "parallel/Algorithms.hpp"
 #include "parallel/DeviceArray.hpp"
@@ -13,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 using namespace gcsph;
@@ -90,12 +93,20 @@ TEST_P(MirrorPartners, ImagesFindTheirPartnersAndTakeTheirValues)
   parallel::gather(exec, r0.cview(), perm, rs.view());
   const auto cells = search.cellWalk(xs.cview());
   parallel::DeviceArray<Index> partner(exec.backend, n);
+  parallel::DeviceArray<std::int32_t> flips(exec.backend, n);
   planes.positions = xs.cview();
   parallel::parallelFor(exec, n,
                         sph::FindMirrorPartner<double>{ks.cview(), planes, cells.grid, cells.cellStart, 1e-3 * d,
-                                                       partner.view()});
+                                                       partner.view(), flips.view()});
   parallel::DeviceArray<std::int32_t> fellBack(exec.backend, std::vector<std::int32_t>(std::size_t(n), 1));
   parallel::parallelFor(exec, n, sph::CopyFromMirrorPartner<double>{partner.cview(), ps.view(), rs.view(), fellBack.view()});
+  // The acceleration a = (p, 2p, 3p) of each particle, then the images' their partners', reflected.
+  std::vector<Vec3d> a0;
+  for (const double q : ps.toHost()) a0.push_back({q, 2 * q, 3 * q});
+  parallel::DeviceArray<Vec3d> accel(exec.backend, a0);
+  parallel::parallelFor(exec, n, sph::CopyMirroredAcceleration<double>{partner.cview(), flips.cview(), accel.view()});
+  const auto ha = accel.toHost();
+  const auto hflips = flips.toHost();
 
   const auto hx = xs.toHost();
   const auto hk = ks.toHost();
@@ -110,6 +121,7 @@ TEST_P(MirrorPartners, ImagesFindTheirPartnersAndTakeTheirValues)
     if (!beyond || hk[std::size_t(i)] == ParticleKind::fluid) {
       EXPECT_EQ(hpart[std::size_t(i)], -1) << "not an image: " << xi.x << " " << xi.y << " " << xi.z;
       EXPECT_EQ(hf[std::size_t(i)], 1) << "untouched";
+      EXPECT_EQ(ha[std::size_t(i)], a0[std::size_t(i)]) << "untouched";
       continue;
     }
     ++images;
@@ -132,9 +144,79 @@ TEST_P(MirrorPartners, ImagesFindTheirPartnersAndTakeTheirValues)
     EXPECT_GE(hp[std::size_t(i)], 10.0) << "a source's tag";
     EXPECT_EQ(hr[std::size_t(i)], hr[std::size_t(j)]);
     EXPECT_EQ(hf[std::size_t(i)], 0) << "the image did not fall back";
+    const int expectedFlips = (xi.x > 1 ? 1 : 0) | (xi.z < 0 ? 4 : 0);
+    EXPECT_EQ(hflips[std::size_t(i)], expectedFlips);
+    const Vec3d aj = ha[std::size_t(j)];
+    EXPECT_EQ(ha[std::size_t(i)], (Vec3d{xi.x > 1 ? -aj.x : aj.x, aj.y, xi.z < 0 ? -aj.z : aj.z}));
   }
   EXPECT_EQ(images, 4 + 2 + 2 + 2) << "4 across z, 2 across x, 2 across the edge, the two without a partner";
   EXPECT_EQ(matched, 4 + 2 + 2);
+}
+
+TEST_P(MirrorPartners, AnImageOfAnImageInAThinSlabFindsTheParticleInsideTheBox)
+{
+  const parallel::Exec exec{GetParam()};
+  const double d = 0.1, R = 0.3, T = 0.2; // a slab of two layers between symmetry faces
+  sph::PeriodicBox<double> box;
+  box.lower = {0, 0, 0};
+  box.length = {1, 1, T};
+  sph::MirrorPlanes<double> planes;
+  planes.count = 2;
+  planes.axis[0] = planes.axis[1] = 2;
+  planes.coordinate[0] = 0;
+  planes.side[0] = 1;
+  planes.coordinate[1] = T;
+  planes.side[1] = -1;
+  // Wall sites at z = 0.05 (p 10) and 0.15 (p 11) and their unfolded images z' = 2kT +- z
+  // within R of the slab: -0.05, 0.35, 0.45 and 0.25, -0.15, -0.25 (0.45 and -0.25 are
+  // images of images: two reflections back into the slab).
+  std::vector<Vec3d> x;
+  std::vector<double> p;
+  for (const double z : {0.05, -0.05, 0.35, 0.45}) {
+    x.push_back({0.5, 0.5, z});
+    p.push_back(z == 0.05 ? 10.0 : 0.0);
+  }
+  for (const double z : {0.15, 0.25, -0.15, -0.25}) {
+    x.push_back({0.3, 0.5, z});
+    p.push_back(z == 0.15 ? 11.0 : 0.0);
+  }
+  const Index n = static_cast<Index>(x.size());
+  sph::NeighbourSearch<double> search(exec, box, R);
+  parallel::DeviceArray<Vec3d> x0(exec.backend, x), xs(exec.backend, n);
+  parallel::DeviceArray<ParticleKind> ks(exec.backend, std::vector<ParticleKind>(x.size(), ParticleKind::wall));
+  parallel::DeviceArray<double> p0(exec.backend, p), ps(exec.backend, n), rs(exec.backend, p);
+  const auto perm = search.sort(x0.cview());
+  parallel::gather(exec, x0.cview(), perm, xs.view());
+  parallel::gather(exec, p0.cview(), perm, ps.view());
+  const auto cells = search.cellWalk(xs.cview());
+  parallel::DeviceArray<Index> partner(exec.backend, n);
+  parallel::DeviceArray<std::int32_t> flips(exec.backend, n);
+  planes.positions = xs.cview();
+  parallel::parallelFor(exec, n,
+                        sph::FindMirrorPartner<double>{ks.cview(), planes, cells.grid, cells.cellStart, 1e-3 * d,
+                                                       partner.view(), flips.view()});
+  parallel::DeviceArray<std::int32_t> fellBack(exec.backend, std::vector<std::int32_t>(std::size_t(n), 1));
+  parallel::parallelFor(exec, n, sph::CopyFromMirrorPartner<double>{partner.cview(), ps.view(), rs.view(), fellBack.view()});
+  const auto hx = xs.toHost();
+  const auto hp = ps.toHost();
+  const auto hpart = partner.toHost();
+  const auto hflips = flips.toHost();
+  for (Index i = 0; i < n; ++i) {
+    const Vec3d xi = hx[std::size_t(i)];
+    const bool in = xi.z > 0 && xi.z < T;
+    if (in) {
+      EXPECT_EQ(hpart[std::size_t(i)], -1);
+      continue;
+    }
+    const Index j = hpart[std::size_t(i)];
+    ASSERT_GE(j, 0) << "image at z = " << xi.z;
+    const double zj = hx[std::size_t(j)].z;
+    EXPECT_TRUE(zj > 0 && zj < T) << "the image at z = " << xi.z << " took the particle at z = " << zj;
+    EXPECT_EQ(hp[std::size_t(i)], xi.x == 0.5 ? 10.0 : 11.0) << "z = " << xi.z;
+    // Two reflections (z = 0.45, -0.25) flip z twice: no flip; one flips it.
+    const bool twice = std::abs(xi.z - 0.45) < 1e-12 || std::abs(xi.z + 0.25) < 1e-12;
+    EXPECT_EQ(hflips[std::size_t(i)], twice ? 0 : 4) << "z = " << xi.z;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, MirrorPartners, ::testing::ValuesIn(test::allBackends()), test::backendParamName);

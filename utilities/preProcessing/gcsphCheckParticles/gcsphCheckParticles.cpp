@@ -10,6 +10,8 @@
 // prints the count, neighbours per particle, the fallbacks and the worst errors. On a
 // periodic axis the test fields are constant along that axis (a linear field is not
 // periodic). Particles whose correction fell back are reported and left out of the maxima.
+// Mirror images beyond the symmetry faces have a row of their own, outside the totals and
+// the tolerances (the solver gives them their partners' values).
 // With -gradientTolerance / -laplacianTolerance the exit code says whether the corrected
 // operators met them (for regression scripts).
 #include "core/Banner.hpp"
@@ -111,7 +113,7 @@ int check(const Options& opt, const core::Dictionary& particleDict, const core::
   parallel::DeviceArray<sph::SymTensor3<Real>> b(exec.backend, n), bhat(exec.backend, n);
   parallel::DeviceArray<std::int32_t> flags(exec.backend, n);
   const sph::ParticleRange all = sph::ParticleRange::all(n);
-  const sph::CorrectionFallbacks fallbacks = sph::computeCorrectionTensors<Real>(
+  sph::computeCorrectionTensors<Real>(
       exec, kernel, nv, volume.cview(), all, {b.view(), bhat.view(), flags.view()}, search.workspace());
   const sph::OperatorFields<Real> fields{volume.cview(), b.cview(), bhat.cview()};
 
@@ -165,9 +167,25 @@ int check(const Options& opt, const core::Dictionary& particleDict, const core::
   const std::vector<Index> neighbourCounts = search.csrList().neighbourCounts();
   const double gNorm = std::max(norm(g), 1e-300);
   const double lapScale = std::max(2 * normA, 1e-300);
-  KindReport reports[particles::lastParticleKind + 1];
+  // Mirror images (boundary particles beyond a symmetry face, written by gcsphFillFluid and
+  // gcsphMeshSolids) get a row of their own: the solver gives them their partners' values
+  // (sph/MirrorPartners.hpp), so their own corrections neither count as fallbacks nor enter
+  // the tolerances (one far beyond a plane has few neighbours).
+  constexpr int imageRow = particles::lastParticleKind + 1;
+  const auto isImage = [&](Index i) {
+    if (kinds[i] == particles::ParticleKind::fluid || kinds[i] == particles::ParticleKind::symmetry) return false;
+    const Vec3d x = xh[i].template cast<double>();
+    for (int f = 0; f < 6; ++f) {
+      if (domain.faces[f].type != geometry::FaceCondition::symmetry) continue;
+      const int a = f / 2;
+      const double beyond = f % 2 == 0 ? domain.min[a] - x[a] : x[a] - domain.max[a];
+      if (beyond > 1e-3 * delta0) return true;
+    }
+    return false;
+  };
+  KindReport reports[imageRow + 1];
   for (Index i = 0; i < n; ++i) {
-    KindReport& r = reports[static_cast<int>(kinds[i])];
+    KindReport& r = reports[isImage(i) ? imageRow : static_cast<int>(kinds[i])];
     ++r.count;
     const Index nn = neighbourCounts[static_cast<std::size_t>(i)];
     r.minNeighbours = std::min(r.minNeighbours, nn);
@@ -190,7 +208,7 @@ int check(const Options& opt, const core::Dictionary& particleDict, const core::
     }
   }
 
-  static const char* kindNames[] = {"fluid", "wall", "symmetry", "solidSurface"};
+  static const char* kindNames[] = {"fluid", "wall", "symmetry", "solidSurface", "mirror image"};
   std::ostringstream os;
   os << "Operator check of time " << opt.timeName << " (" << n << " particles, support " << support << " delta0 = " << R
      << ", " << (sizeof(Real) == 4 ? "float" : "double") << ", back-end " << parallel::backendName(exec.backend)
@@ -202,7 +220,8 @@ int check(const Options& opt, const core::Dictionary& particleDict, const core::
                 "neighbours", "B fallbk", "Bh fallbk", "grad corr", "grad raw", "lap corr", "lap raw");
   os << line;
   double worstGrad = 0, worstLap = 0;
-  for (int k = 0; k <= particles::lastParticleKind; ++k) {
+  Index countedB = 0, countedBhat = 0;
+  for (int k = 0; k <= imageRow; ++k) {
     const KindReport& r = reports[k];
     if (r.count == 0) continue;
     char nb[64];
@@ -211,8 +230,12 @@ int check(const Options& opt, const core::Dictionary& particleDict, const core::
                   r.fallbackB, r.fallbackBhat, sci(r.gradCorrected).c_str(), sci(r.gradRaw).c_str(),
                   sci(r.lapCorrected).c_str(), sci(r.lapRaw).c_str());
     os << line;
-    worstGrad = std::max(worstGrad, r.gradCorrected);
-    worstLap = std::max(worstLap, r.lapCorrected);
+    if (k != imageRow) {
+      worstGrad = std::max(worstGrad, r.gradCorrected);
+      worstLap = std::max(worstLap, r.lapCorrected);
+      countedB += r.fallbackB;
+      countedBhat += r.fallbackBhat;
+    }
     for (const Index w : {r.worstGrad, r.worstLap})
       if (w >= 0 && (w == r.worstGrad ? r.gradCorrected : r.lapCorrected) > 1e-6) {
         const Vec3d x = xh[w].template cast<double>();
@@ -220,8 +243,9 @@ int check(const Options& opt, const core::Dictionary& particleDict, const core::
            << " particle (" << x.x << " " << x.y << " " << x.z << ")\n";
       }
   }
-  os << "    neighbours: min/mean/max; fallbacks B " << fallbacks.b << ", Bhat " << fallbacks.bhat
-     << " (particles with a fallback are left out of the corrected maxima)\n";
+  os << "    neighbours: min/mean/max; fallbacks B " << countedB << ", Bhat " << countedBhat
+     << " (particles with a fallback are left out of the corrected maxima; mirror images beyond the symmetry faces, "
+        "which take their partners' values in the solver, not counted)\n";
   log.raw(os.str());
 
   int rc = 0;

@@ -5,7 +5,10 @@
 // (rho0), and writes 0/lagrangian/fluid and 0/lagrangian/boundary: a lattice of fluid
 // particles at the cell centres min + (i + 1/2) delta0 (the first layer delta0/2 from each
 // wall), and one layer of wall and symmetry particles on the non-periodic faces, with
-// normals and areas (geometry/BoxLattice.hpp documents edges and corners). Every particle
+// normals and areas (geometry/BoxLattice.hpp documents edges and corners), followed by the
+// wall sites' mirror images within R = support delta0 (system/sphSchemes; 3 delta0 without)
+// beyond the symmetry faces (geometry/WallImages.hpp; area 0, kind wall; particleDict
+// `wallImages no` leaves them out). Every particle
 // gets the mass rho0 delta0^3, density rho0 and pressure 0 (NUMERICS.md, Notation).
 // 0/ is written under a temporary name and renamed when complete; an existing 0/ is only
 // replaced with -overwrite.
@@ -34,6 +37,8 @@
 #include "geometry/BoxDomainReader.hpp"
 #include "geometry/BoxLattice.hpp"
 #include "geometry/LatticeDisorder.hpp"
+#include "geometry/SupportRadius.hpp"
+#include "geometry/WallImages.hpp"
 #include "particles/CloudIO.hpp"
 #include "particles/ParticleSelection.hpp"
 #include "particles/ParticleStore.hpp"
@@ -152,7 +157,7 @@ int run(int argc, char* argv[])
   const auto particleDict = core::Dictionary::read(caseDir.systemPath("particleDict"));
   const auto boundaryConditions = core::Dictionary::read(caseDir.constantPath("boundaryConditions"));
   const auto transport = core::Dictionary::read(caseDir.constantPath("transportProperties"));
-  particleDict.checkKeys({"domain", "delta0", "fluidRegions", "writeFormat", "disorder", "disorderSeed"});
+  particleDict.checkKeys({"domain", "delta0", "fluidRegions", "writeFormat", "disorder", "disorderSeed", "wallImages"});
 
   const geometry::BoxDomain domain = geometry::readBoxDomain(particleDict, boundaryConditions);
   const std::vector<geometry::BoxRegion> regions = geometry::readFluidRegions(particleDict);
@@ -184,7 +189,14 @@ int run(int argc, char* argv[])
       throw core::FatalIOError(particleDict.findEntry(key)->where, e.what(), std::string(key));
     }
   };
-  const geometry::BoundaryLayer layer = at("delta0", [&] { return geometry::boundaryLayer(domain, delta0); });
+  const geometry::BoundaryLayer faces = at("delta0", [&] { return geometry::boundaryLayer(domain, delta0); });
+  // The wall sites' mirror images within R = support delta0 (system/sphSchemes) beyond the
+  // symmetry faces (geometry/WallImages.hpp), after the faces' layer.
+  const geometry::BoundaryLayer layer =
+      particleDict.getOrDefault<bool>("wallImages", true)
+          ? geometry::withWallImages(domain, faces, geometry::readSupportFactor(caseDir) * delta0)
+          : faces;
+  const std::size_t images = layer.position.size() - faces.position.size();
   geometry::FluidLattice lattice =
       at("fluidRegions", [&] { return geometry::fillFluidRegions(domain, regions, delta0); });
   const double amplitude = particleDict.getOrDefault<double>("disorder", 0.0);
@@ -232,7 +244,7 @@ int run(int argc, char* argv[])
   writer.commit();
 
   std::size_t walls = 0, symmetries = 0;
-  for (const auto k : layer.kind) (k == geometry::BoundarySiteKind::wall ? walls : symmetries)++;
+  for (const auto k : faces.kind) (k == geometry::BoundarySiteKind::wall ? walls : symmetries)++;
   log.settings("Settings of system/particleDict", particleDict.settingsUsed());
   log.settings("Settings of constant/boundaryConditions", boundaryConditions.settingsUsed());
   log.settings("Settings of constant/transportProperties", transport.settingsUsed());
@@ -251,6 +263,9 @@ int run(int argc, char* argv[])
   log.info("  fluid     " + std::to_string(lattice.position.size()));
   log.info("  wall      " + std::to_string(walls));
   log.info("  symmetry  " + std::to_string(symmetries));
+  if (images > 0)
+    log.info("  wall images beyond the symmetry faces " + std::to_string(images) +
+             " (dS = 0, each taking its partner's values)");
   if (bodies) {
     log.info("  solid     " + std::to_string(bodies->surface.size()) + " (from gcsphMeshSolids, kept)");
     log.info("  total     " + std::to_string(lattice.position.size() + layer.position.size() + bodies->surface.size()));
