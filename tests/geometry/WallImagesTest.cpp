@@ -29,14 +29,12 @@ BoxDomain box(Vec3d max, FaceCondition all)
   return d;
 }
 
+// Through the box's nearest point (y clamped into it).
 double distanceToBox(const BoxDomain& d, const Vec3d& y)
 {
-  double s = 0;
-  for (int a = 0; a < 3; ++a) {
-    const double e = std::max({d.min[a] - y[a], 0.0, y[a] - d.max[a]});
-    s += e * e;
-  }
-  return std::sqrt(s);
+  const Vec3d nearest{std::clamp(y.x, d.min.x, d.max.x), std::clamp(y.y, d.min.y, d.max.y),
+                      std::clamp(y.z, d.min.z, d.max.z)};
+  return norm(y - nearest);
 }
 
 bool inside(const BoxDomain& d, const Vec3d& y, double tol)

@@ -28,6 +28,55 @@ protected:
   void SetUp() override { GCSPH_SKIP_IF_UNAVAILABLE(GetParam()); }
 };
 
+// The particles sorted by cell as the solver's store is (the cell list needs the sorted
+// order), their partners found, then the copies run: p and rho, and a = (p, 2p, 3p) of each
+// particle reflected into its images. All on the back-end; the results on the host, sorted.
+struct MirrorRun {
+  std::vector<Vec3d> x, a0, a;
+  std::vector<ParticleKind> kind;
+  std::vector<double> p, rho;
+  std::vector<Index> partner;
+  std::vector<std::int32_t> flips, fellBack;
+
+  MirrorRun(const parallel::Exec& exec, const sph::PeriodicBox<double>& box, double R, sph::MirrorPlanes<double> planes,
+            double tolerance, const std::vector<Vec3d>& x_, const std::vector<ParticleKind>& kind_,
+            const std::vector<double>& p_, const std::vector<double>& rho_)
+  {
+    const Index n = static_cast<Index>(x_.size());
+    sph::NeighbourSearch<double> search(exec, box, R);
+    parallel::DeviceArray<Vec3d> x0(exec.backend, x_), xs(exec.backend, n);
+    parallel::DeviceArray<ParticleKind> k0(exec.backend, kind_), ks(exec.backend, n);
+    parallel::DeviceArray<double> p0(exec.backend, p_), ps(exec.backend, n), r0(exec.backend, rho_), rs(exec.backend, n);
+    const auto perm = search.sort(x0.cview());
+    parallel::gather(exec, x0.cview(), perm, xs.view());
+    parallel::gather(exec, k0.cview(), perm, ks.view());
+    parallel::gather(exec, p0.cview(), perm, ps.view());
+    parallel::gather(exec, r0.cview(), perm, rs.view());
+    const auto cells = search.cellWalk(xs.cview());
+    parallel::DeviceArray<Index> partnerD(exec.backend, n);
+    parallel::DeviceArray<std::int32_t> flipsD(exec.backend, n);
+    planes.positions = xs.cview();
+    parallel::parallelFor(exec, n,
+                          sph::FindMirrorPartner<double>{ks.cview(), planes, cells.grid, cells.cellStart, tolerance,
+                                                         partnerD.view(), flipsD.view()});
+    parallel::DeviceArray<std::int32_t> fellBackD(exec.backend, std::vector<std::int32_t>(std::size_t(n), 1));
+    parallel::parallelFor(exec, n,
+                          sph::CopyFromMirrorPartner<double>{partnerD.cview(), ps.view(), rs.view(), fellBackD.view()});
+    for (const double q : ps.toHost()) a0.push_back({q, 2 * q, 3 * q});
+    parallel::DeviceArray<Vec3d> accel(exec.backend, a0);
+    parallel::parallelFor(exec, n,
+                          sph::CopyMirroredAcceleration<double>{partnerD.cview(), flipsD.cview(), accel.view()});
+    x = xs.toHost();
+    kind = ks.toHost();
+    p = ps.toHost();
+    rho = rs.toHost();
+    partner = partnerD.toHost();
+    flips = flipsD.toHost();
+    fellBack = fellBackD.toHost();
+    a = accel.toHost();
+  }
+};
+
 } // namespace
 
 TEST_P(MirrorPartners, ImagesFindTheirPartnersAndTakeTheirValues)
@@ -81,39 +130,16 @@ TEST_P(MirrorPartners, ImagesFindTheirPartnersAndTakeTheirValues)
     p.push_back(q.p);
     rho.push_back(1000 + q.p);
   }
-  // Sorted by cell as the solver's store is (the cell list needs the sorted order).
-  sph::NeighbourSearch<double> search(exec, box, R);
-  parallel::DeviceArray<Vec3d> x0(exec.backend, x), xs(exec.backend, n);
-  parallel::DeviceArray<ParticleKind> k0(exec.backend, kind), ks(exec.backend, n);
-  parallel::DeviceArray<double> p0(exec.backend, p), ps(exec.backend, n), r0(exec.backend, rho), rs(exec.backend, n);
-  const auto perm = search.sort(x0.cview());
-  parallel::gather(exec, x0.cview(), perm, xs.view());
-  parallel::gather(exec, k0.cview(), perm, ks.view());
-  parallel::gather(exec, p0.cview(), perm, ps.view());
-  parallel::gather(exec, r0.cview(), perm, rs.view());
-  const auto cells = search.cellWalk(xs.cview());
-  parallel::DeviceArray<Index> partner(exec.backend, n);
-  parallel::DeviceArray<std::int32_t> flips(exec.backend, n);
-  planes.positions = xs.cview();
-  parallel::parallelFor(exec, n,
-                        sph::FindMirrorPartner<double>{ks.cview(), planes, cells.grid, cells.cellStart, 1e-3 * d,
-                                                       partner.view(), flips.view()});
-  parallel::DeviceArray<std::int32_t> fellBack(exec.backend, std::vector<std::int32_t>(std::size_t(n), 1));
-  parallel::parallelFor(exec, n, sph::CopyFromMirrorPartner<double>{partner.cview(), ps.view(), rs.view(), fellBack.view()});
-  // The acceleration a = (p, 2p, 3p) of each particle, then the images' their partners', reflected.
-  std::vector<Vec3d> a0;
-  for (const double q : ps.toHost()) a0.push_back({q, 2 * q, 3 * q});
-  parallel::DeviceArray<Vec3d> accel(exec.backend, a0);
-  parallel::parallelFor(exec, n, sph::CopyMirroredAcceleration<double>{partner.cview(), flips.cview(), accel.view()});
-  const auto ha = accel.toHost();
-  const auto hflips = flips.toHost();
-
-  const auto hx = xs.toHost();
-  const auto hk = ks.toHost();
-  const auto hp = ps.toHost();
-  const auto hr = rs.toHost();
-  const auto hpart = partner.toHost();
-  const auto hf = fellBack.toHost();
+  const MirrorRun run(exec, box, R, planes, 1e-3 * d, x, kind, p, rho);
+  const auto& hx = run.x;
+  const auto& hk = run.kind;
+  const auto& hp = run.p;
+  const auto& hr = run.rho;
+  const auto& hpart = run.partner;
+  const auto& hf = run.fellBack;
+  const auto& ha = run.a;
+  const auto& a0 = run.a0;
+  const auto& hflips = run.flips;
   int images = 0, matched = 0;
   for (Index i = 0; i < n; ++i) {
     const Vec3d xi = hx[std::size_t(i)];
@@ -181,26 +207,11 @@ TEST_P(MirrorPartners, AnImageOfAnImageInAThinSlabFindsTheParticleInsideTheBox)
     p.push_back(z == 0.15 ? 11.0 : 0.0);
   }
   const Index n = static_cast<Index>(x.size());
-  sph::NeighbourSearch<double> search(exec, box, R);
-  parallel::DeviceArray<Vec3d> x0(exec.backend, x), xs(exec.backend, n);
-  parallel::DeviceArray<ParticleKind> ks(exec.backend, std::vector<ParticleKind>(x.size(), ParticleKind::wall));
-  parallel::DeviceArray<double> p0(exec.backend, p), ps(exec.backend, n), rs(exec.backend, p);
-  const auto perm = search.sort(x0.cview());
-  parallel::gather(exec, x0.cview(), perm, xs.view());
-  parallel::gather(exec, p0.cview(), perm, ps.view());
-  const auto cells = search.cellWalk(xs.cview());
-  parallel::DeviceArray<Index> partner(exec.backend, n);
-  parallel::DeviceArray<std::int32_t> flips(exec.backend, n);
-  planes.positions = xs.cview();
-  parallel::parallelFor(exec, n,
-                        sph::FindMirrorPartner<double>{ks.cview(), planes, cells.grid, cells.cellStart, 1e-3 * d,
-                                                       partner.view(), flips.view()});
-  parallel::DeviceArray<std::int32_t> fellBack(exec.backend, std::vector<std::int32_t>(std::size_t(n), 1));
-  parallel::parallelFor(exec, n, sph::CopyFromMirrorPartner<double>{partner.cview(), ps.view(), rs.view(), fellBack.view()});
-  const auto hx = xs.toHost();
-  const auto hp = ps.toHost();
-  const auto hpart = partner.toHost();
-  const auto hflips = flips.toHost();
+  const MirrorRun run(exec, box, R, planes, 1e-3 * d, x, std::vector<ParticleKind>(x.size(), ParticleKind::wall), p, p);
+  const auto& hx = run.x;
+  const auto& hp = run.p;
+  const auto& hpart = run.partner;
+  const auto& hflips = run.flips;
   for (Index i = 0; i < n; ++i) {
     const Vec3d xi = hx[std::size_t(i)];
     const bool in = xi.z > 0 && xi.z < T;

@@ -7,6 +7,7 @@
 #include "sph/Shifting.hpp"
 
 #include "FluidStepTestSupport.hpp"
+#include "particles/ParticleSelection.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -436,20 +437,16 @@ TEST(Shifting, ABodysExplicitMirrorImagesAreNotCountedTwice)
           images.push_back({c.position[i].x, c.position[i].y, z});
         }
   ASSERT_EQ(images.size(), 2u * 10 * 3) << "3 of the 4 layers lie within R = 3 delta0 of each plane";
-  const Index n = plain.size(), m = static_cast<Index>(images.size());
-  test::Store withImages(parallel::Backend::cpu, n + m);
+  // Every particle, then a copy of each image's partner moved to the image (dS 0).
+  const Index n = plain.size();
+  std::vector<Index> picked(static_cast<std::size_t>(n));
+  for (Index i = 0; i < n; ++i) picked[std::size_t(i)] = i;
+  picked.insert(picked.end(), column.begin(), column.end());
+  test::Store withImages = particles::selectParticles(plain, picked);
   auto w = withImages.view();
-  for (Index k = 0; k < n + m; ++k) {
-    const Index i = k < n ? k : column[std::size_t(k - n)];
-    w.position[k] = k < n ? c.position[i] : images[std::size_t(k - n)];
-    w.velocity[k] = c.velocity[i];
-    w.rho[k] = c.rho[i];
-    w.p[k] = c.p[i];
-    w.mass[k] = c.mass[i];
-    w.kind[k] = c.kind[i];
-    w.normal[k] = c.normal[i];
-    w.area[k] = k < n ? c.area[i] : 0.0;
-    w.bodyId[k] = c.bodyId[i];
+  for (std::size_t k = 0; k < images.size(); ++k) {
+    w.position[n + Index(k)] = images[k];
+    w.area[n + Index(k)] = 0.0;
   }
   const sph::PeriodicBox<double> box = test::periodicBox(slab);
   const test::PreparedParticles a(test::Store(plain, parallel::Backend::cpu), box, delta0);
