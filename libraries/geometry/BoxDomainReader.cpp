@@ -2,6 +2,11 @@
 
 namespace gcsph::geometry {
 
+void checkParticleDictKeys(const core::Dictionary& particleDict)
+{
+  particleDict.checkKeys({"domain", "delta0", "fluidRegions", "writeFormat", "disorder", "disorderSeed", "wallImages"});
+}
+
 namespace {
 Vec3d toVec(const std::array<double, 3>& a)
 {

@@ -13,6 +13,11 @@
 
 namespace gcsph::geometry {
 
+// Every top-level key of system/particleDict is one of those gcsphFillFluid reads (domain,
+// delta0, fluidRegions, writeFormat, disorder, disorderSeed, wallImages): the tools that
+// read the file (gcsphFillFluid, gcsphMeshSolids) check it alike. FatalIOError otherwise.
+void checkParticleDictKeys(const core::Dictionary& particleDict);
+
 // The domain box of particleDict with the face conditions of boundaryConditions.
 BoxDomain readBoxDomain(const core::Dictionary& particleDict, const core::Dictionary& boundaryConditions);
 

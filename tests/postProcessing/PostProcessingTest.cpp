@@ -1,6 +1,5 @@
 // gcsphSample, gcsphCompareLines and gcsphToVTK through their command lines. The case is
-// tutorials/cavity at delta0 = 0.05 (800 fluid + 1136 boundary particles + 672 wall images
-// beyond the symmetry z planes) filled by
+// tutorials/cavity at delta0 = 0.05 (800 fluid + 1136 boundary particles) filled by
 // gcsphFillFluid; times 0 and 0.5 get linear fields U = a + G x, p = c + g.x in both
 // clouds, so the corrected interpolation must return them exactly (1e-10) anywhere in the
 // box, walls and corners included.
@@ -313,7 +312,7 @@ TEST_F(PostProcessing, ToVTK)
   reader->SetFileName((caseDir / "VTK" / (name + "_1.vtp")).c_str());
   reader->Update();
   vtkPolyData* poly = reader->GetOutput();
-  ASSERT_EQ(poly->GetNumberOfPoints(), 2608);
+  ASSERT_EQ(poly->GetNumberOfPoints(), 1936);
   for (const char* f : {"U", "p", "rho", "mass", "kind", "n", "dS", "bodyId", "cloud"})
     EXPECT_NE(poly->GetPointData()->GetArray(f), nullptr) << f;
   double worst = 0;

@@ -21,16 +21,9 @@ count() { sed -n '/^\/\/ \* \*/{n;n;p;q}' "$1"; }   # the list length after the 
 newCase
 "$fill" -case "$work/c" > "$work/log" 2>&1; check "fills the cavity" $?
 [ "$(count "$work/c/0/lagrangian/fluid/positions")" = "800" ]; check "20 x 20 x 2 fluid particles" $?
-# Boundary: (20+2)(20+2)(2+2) - 800 sites, and the 336 wall sites' images beyond the
-# symmetry z planes within R = 3 delta0 (geometry/WallImages.hpp; the slab is 2 delta0 thick:
-# the two sites on the planes have 1 image each, the two between 3): 672, at z < 0 or z > 0.1,
-# kind wall, dS 0.
-[ "$(count "$work/c/0/lagrangian/boundary/positions")" = "1808" ]; check "1136 + 672 boundary particles" $?
-grep -q "wall images beyond the symmetry faces 672" "$work/log"; check "the wall images counted in the summary" $?
-[ "$(paste <(entries "$work/c/0/lagrangian/boundary/kind") <(entries "$work/c/0/lagrangian/boundary/positions") \
-      <(entries "$work/c/0/lagrangian/boundary/dS") |
-    awk '$4 < -1e-12 || $4 > 0.1 + 1e-12 { if ($1 == 1 && $5 == 0) ++n; else ++bad } END { print n + 0, bad + 0 }')" = "672 0" ]
-check "672 images beyond the planes, each kind wall with dS 0" $?
+# Boundary: (20+2)(20+2)(2+2) - 800 sites (no wall images by default).
+[ "$(count "$work/c/0/lagrangian/boundary/positions")" = "1136" ] && ! grep -q "wall images" "$work/log"
+check "1136 boundary particles, no wall images" $?
 grep -q "fluid     800" "$work/log"; check "summary printed" $?
 grep -qE "^ +delta0 +0.05$" "$work/log"; check "settings logged" $?
 
@@ -127,13 +120,18 @@ newCase; cp -r "$work/zero.before" "$work/c/0"
 sed -i '/^fluidRegions/,$ s/U       (0 0 0);/U       (0 0 0);\n        packing 0;/' "$work/c/system/particleDict"
 expectError "packing 0 refused at its entry" "error: keyword 'packing': packing must be a whole number in [1, 8]"
 
-# wallImages no: the wall layer ends on the planes (1136 boundary particles); a non-switch
-# value is refused at its entry.
+# wallImages yes: the 336 wall sites' images beyond the symmetry z planes within R = 3
+# delta0 (geometry/WallImages.hpp; the slab is 2 delta0 thick: the two sites on the planes
+# have 1 image each, the two between 3): 672, at z < 0 or z > 0.1, kind wall, dS 0.
 newCase
-setKey "$work/c/system/particleDict" wallImages no
-"$fill" -case "$work/c" > "$work/log" 2>&1 && [ "$(count "$work/c/0/lagrangian/boundary/positions")" = "1136" ] &&
-    ! grep -q "wall images" "$work/log"
-check "wallImages no: no images (1136 boundary particles)" $?
+setKey "$work/c/system/particleDict" wallImages yes
+"$fill" -case "$work/c" > "$work/log" 2>&1 && [ "$(count "$work/c/0/lagrangian/boundary/positions")" = "1808" ] &&
+    grep -q "wall images beyond the symmetry faces 672" "$work/log"
+check "wallImages yes: 1136 + 672 boundary particles, counted in the summary" $?
+[ "$(paste <(entries "$work/c/0/lagrangian/boundary/kind") <(entries "$work/c/0/lagrangian/boundary/positions") \
+      <(entries "$work/c/0/lagrangian/boundary/dS") |
+    awk '$4 < -1e-12 || $4 > 0.1 + 1e-12 { if ($1 == 1 && $5 == 0) ++n; else ++bad } END { print n + 0, bad + 0 }')" = "672 0" ]
+check "672 images beyond the planes, each kind wall with dS 0" $?
 newCase; cp -r "$work/zero.before" "$work/c/0"
 setKey "$work/c/system/particleDict" wallImages maybe
 expectError "wallImages maybe refused at its entry" "wallImages"

@@ -66,13 +66,9 @@ entries "$f/positions" | awk $vars "$sdist"'{ if (sd($1, $2, $3) < d / 2 - 1e-9 
 check "no fluid particle inside the prism or closer than delta0/2" $?
 kinds=$(entries "$b/kind" | sort | uniq -c | awk '{ printf "%s:%s ", $2, $1 }')
 nSolid=$(grep -oE "^  solid +[0-9]+" "$work/c/log.gcsphFillFluid" | awk '{ print $2 }')
-# The walls' faces, and the images of their sites within R = 3 delta0 beyond each symmetry z
-# plane (geometry/WallImages.hpp): 3 layers beyond each of the two planes, under each
-# column of the 2 (ny + 2) + 2 nx wall sites of a z level.
-wall=$((2 * (ny + 2) * (nz + 2) + 2 * nx * (nz + 2))); images=$((6 * (2 * (ny + 2) + 2 * nx))); sym=$((2 * nx * ny))
-[ "$kinds" = "1:$((wall + images)) 2:$sym 3:$nSolid " ] &&
-    grep -q "wall images beyond the symmetry faces $images " "$work/c/log.gcsphFillFluid"
-check "wall 2(ny+2)(nz+2) + 2 nx (nz+2) = $wall and $images images, symmetry 2 nx ny = $sym, solid $nSolid ($kinds)" $?
+wall=$((2 * (ny + 2) * (nz + 2) + 2 * nx * (nz + 2))); sym=$((2 * nx * ny))
+[ "$kinds" = "1:$wall 2:$sym 3:$nSolid " ] && ! grep -q "wall images" "$work/c/log.gcsphFillFluid"
+check "wall 2(ny+2)(nz+2) + 2 nx (nz+2) = $wall (no wall images by default), symmetry 2 nx ny = $sym, solid $nSolid ($kinds)" $?
 paste <(entries "$b/kind") <(entries "$b/positions") <(entries "$b/n") <(entries "$b/dS") <(entries "$b/bodyId") |
     awk $vars "$sdist"'$1 == 3 {
         # The mirror images beyond the planes (dS = 0, solids/SymmetryPlaneImages.hpp): on the
@@ -95,6 +91,18 @@ grep -q "motion free in the plane normal to (0 0 1) (planarMotion)" "$work/c/log
 check "planarMotion (0 0 1): in the mesher's summary and the state file" $?
 grep -q "fallbacks B 0, Bhat 0" "$work/c/log.gcsphCheckParticles"; check "no correction fallback at delta0 = 5e-4" $?
 [ ! -e "$work/c/log.gcsphSolve" ]; check "-pre stops before gcsphSolve" $?
+# particleDict wallImages yes: both tools accept the key; the images of the wall sites
+# within R = 3 delta0 beyond each symmetry z plane (geometry/WallImages.hpp): 3 layers
+# beyond each of the two planes under each column of the 2 (ny + 2) + 2 nx wall sites of
+# a z level.
+newCase
+gcsphDictionary "$work/c/system/particleDict" -entry writeFormat -set ascii > /dev/null
+echo "wallImages yes;" >> "$work/c/system/particleDict"
+images=$((6 * (2 * (ny + 2) + 2 * nx)))
+(cd "$work/c" && ./Allrun -quick -pre > "$work/log.Allrun" 2>&1) &&
+    [ "$(entries "$b/kind" | grep -c '^1$')" = "$((wall + images))" ] &&
+    grep -q "wall images beyond the symmetry faces $images " "$work/c/log.gcsphFillFluid"
+check "wallImages yes: gcsphMeshSolids and gcsphFillFluid accept it, $wall wall particles and $images images" $?
 # The old prism, its caps delta0/2 off the symmetry planes (no fluid between): refused.
 gcsphDictionary "$work/c/constant/solidsDict" -entry bodies/cylinder/shape/length -set 4.5e-3 > /dev/null
 (cd "$work/c" && gcsphMeshSolids -overwrite > "$work/log.mesh" 2>&1); rc=$?

@@ -7,8 +7,9 @@
 // wall), and one layer of wall and symmetry particles on the non-periodic faces, with
 // normals and areas (geometry/BoxLattice.hpp documents edges and corners), followed by the
 // wall sites' mirror images within R = support delta0 (system/sphSchemes; 3 delta0 without)
-// beyond the symmetry faces (geometry/WallImages.hpp; area 0, kind wall; particleDict
-// `wallImages no` leaves them out). Every particle
+// beyond the symmetry faces where particleDict says `wallImages yes` (geometry/WallImages.hpp;
+// area 0, kind wall; default no: they let a checkerboard grow at the wall/symmetry edges,
+// measured there). Every particle
 // gets the mass rho0 delta0^3, density rho0 and pressure 0 (NUMERICS.md, Notation).
 // 0/ is written under a temporary name and renamed when complete; an existing 0/ is only
 // replaced with -overwrite.
@@ -157,7 +158,7 @@ int run(int argc, char* argv[])
   const auto particleDict = core::Dictionary::read(caseDir.systemPath("particleDict"));
   const auto boundaryConditions = core::Dictionary::read(caseDir.constantPath("boundaryConditions"));
   const auto transport = core::Dictionary::read(caseDir.constantPath("transportProperties"));
-  particleDict.checkKeys({"domain", "delta0", "fluidRegions", "writeFormat", "disorder", "disorderSeed", "wallImages"});
+  geometry::checkParticleDictKeys(particleDict);
 
   const geometry::BoxDomain domain = geometry::readBoxDomain(particleDict, boundaryConditions);
   const std::vector<geometry::BoxRegion> regions = geometry::readFluidRegions(particleDict);
@@ -190,10 +191,11 @@ int run(int argc, char* argv[])
     }
   };
   const geometry::BoundaryLayer faces = at("delta0", [&] { return geometry::boundaryLayer(domain, delta0); });
-  // The wall sites' mirror images within R = support delta0 (system/sphSchemes) beyond the
-  // symmetry faces (geometry/WallImages.hpp), after the faces' layer.
+  // With particleDict `wallImages yes` (default no: geometry/WallImages.hpp says why), the
+  // wall sites' mirror images within R = support delta0 (system/sphSchemes) beyond the
+  // symmetry faces, after the faces' layer.
   const geometry::BoundaryLayer layer =
-      particleDict.getOrDefault<bool>("wallImages", true)
+      particleDict.getOrDefault<bool>("wallImages", false)
           ? geometry::withWallImages(domain, faces, geometry::readSupportFactor(caseDir) * delta0)
           : faces;
   const std::size_t images = layer.position.size() - faces.position.size();

@@ -175,7 +175,7 @@ int run(int argc, char* argv[])
   const auto boundaryConditions = core::Dictionary::read(caseDir.constantPath("boundaryConditions"));
   const auto transport = core::Dictionary::read(caseDir.constantPath("transportProperties"));
   // disorder and disorderSeed are gcsphFillFluid's (etc/particleDict).
-  particleDict.checkKeys({"domain", "delta0", "fluidRegions", "writeFormat", "disorder", "disorderSeed"});
+  geometry::checkParticleDictKeys(particleDict);
   const geometry::BoxDomain domain = geometry::readBoxDomain(particleDict, boundaryConditions);
   const double delta0 = particleDict.get<double>("delta0");
   if (!(delta0 > 0.0))
