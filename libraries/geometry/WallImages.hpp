@@ -36,8 +36,8 @@
 // from its stop at 0.228 s (the corner of the x = 0 wall, the top wall and the z = 0 plane)
 // to 0.258 s, where it stopped at such an edge (x = L wall, z = B plane), and stopped
 // multiParticle's spheres at 0.163 s at one. Whole mirror images (every neighbour of a
-// fluid particle near a plane reflected, as Shifting.hpp and BoundaryValues.hpp do) would
-// be the consistent form; not built.
+// fluid particle near a plane reflected: sphSchemes symmetryPlanes mirror,
+// sph/MirroredNeighbourView.hpp) did no better there (a stop at 21 ms).
 #include "geometry/BoxDomain.hpp"
 #include "geometry/BoxLattice.hpp"
 

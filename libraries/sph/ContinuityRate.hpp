@@ -21,6 +21,7 @@
 #include "parallel/Vec3.hpp"
 #include "particles/ParticleKind.hpp"
 #include "sph/KernelConcept.hpp"
+#include "sph/MirrorPlanes.hpp"
 #include "sph/Mat3.hpp"
 #include "sph/OperatorFields.hpp"
 #include "sph/PairPass.hpp"
@@ -80,10 +81,15 @@ template <class Real, SphKernel K> struct ContinuityRateEvaluator {
     const bool active = in.kind[i] == particles::ParticleKind::fluid && in.Gamma != Real(0);
     return Accumulator{Real(0), in.accel[i], fields.b[i], active};
   }
-  GCSPH_HD void pair(Accumulator& acc, Index, Index j, const Vec3<Real>& rij, Real r) const
+  GCSPH_HD void pair(Accumulator& acc, Index i, Index j, const Vec3<Real>& rij, Real r) const
+  {
+    pairMirrored(acc, i, j, rij, r, 0u);
+  }
+  // j's mirror image (MirroredNeighbourView.hpp): a_j reflected along mirrorAxes.
+  GCSPH_HD void pairMirrored(Accumulator& acc, Index, Index j, const Vec3<Real>& rij, Real r, unsigned mirrorAxes) const
   {
     const Vec3<Real> gradW = (kernel.dwdr(r) / r) * rij;
-    acc.l2 += fields.volumes[j] * dot(acc.bi * gradW, in.accel[j] - acc.ai);
+    acc.l2 += fields.volumes[j] * dot(acc.bi * gradW, reflected(in.accel[j], mirrorAxes) - acc.ai);
   }
   GCSPH_HD void finish(Index i, const Accumulator& acc) const
   {

@@ -23,6 +23,7 @@
 #include "parallel/Workspace.hpp"
 #include "sph/CorrectionTensors.hpp"
 #include "sph/KernelConcept.hpp"
+#include "sph/MirrorPlanes.hpp"
 #include "sph/Mat3.hpp"
 #include "sph/PairPass.hpp"
 #include "sph/SymTensor3.hpp"
@@ -49,10 +50,16 @@ template <class Real, SphKernel K> struct CorrectionVelocityEvaluator {
   GCSPH_HD Accumulator begin(Index i) const { return Accumulator{correction.begin(i), Mat3<Real>{}, {}, u[i]}; }
   GCSPH_HD GCSPH_FORCEINLINE void pair(Accumulator& acc, Index i, Index j, const Vec3<Real>& rij, Real r) const
   {
+    pairMirrored(acc, i, j, rij, r, 0u);
+  }
+  // j's mirror image (MirroredNeighbourView.hpp): u_j reflected along mirrorAxes.
+  GCSPH_HD GCSPH_FORCEINLINE void pairMirrored(Accumulator& acc, Index i, Index j, const Vec3<Real>& rij, Real r,
+                                               unsigned mirrorAxes) const
+  {
     correction.pair(acc.sums, i, j, rij, r);
     const Real vj = correction.volumes[j];
     const Real dw = correction.kernel.dwdr(r);
-    const Vec3<Real> du = u[j] - acc.ui;
+    const Vec3<Real> du = reflected(u[j], mirrorAxes) - acc.ui;
     acc.g.addOuter((vj * dw / r) * rij, du);
     const Vec3<Real> e = rij * (Real(1) / r);
     const Vec3<Real> q = (-vj * dw / r) * du; // V_j dW/dr (u_i - u_j) / r

@@ -263,10 +263,25 @@ FluidSolver<Real>::FluidSolver(const parallel::Exec& exec, const FluidSolverSett
 
 template <class Real> void FluidSolver<Real>::evaluateRates()
 {
-  if (nonPeriodicPath())
-    evaluateRatesOn(nv_.withoutPeriodicAxes());
-  else
+  // With symmetryPlanes mirror the fluid's sums run over the mirrored domain
+  // (MirroredNeighbourView.hpp); boundary particles see the list as it is.
+  const MirrorPlanes<Real> planes = mirrorPlanes(store_.position().cview());
+  const bool mirrored = settings_.mirrorSymmetryPlanes && planes.count > 0;
+  const Real reach = static_cast<Real>(settings_.support * settings_.delta0);
+  const auto mirror = [&](const auto& v) {
+    return MirroredNeighbourView<Real, std::decay_t<decltype(v)>>{v, store_.kind().cview(), planes, reach,
+                                                                  mirrorTolerance()};
+  };
+  if (nonPeriodicPath()) {
+    if (mirrored)
+      evaluateRatesOn(mirror(nv_.withoutPeriodicAxes()));
+    else
+      evaluateRatesOn(nv_.withoutPeriodicAxes());
+  } else if (mirrored) {
+    evaluateRatesOn(mirror(nv_));
+  } else {
     evaluateRatesOn(nv_);
+  }
 }
 
 template <class Real> template <class NV> void FluidSolver<Real>::evaluateRatesOn(const NV& nv)
@@ -307,7 +322,7 @@ template <class Real> template <class NV> void FluidSolver<Real>::evaluateRatesO
   const Real minEigenRatioB = static_cast<Real>(settings_.correction.minEigenRatioB);
   timer_.mark("wall (25) + symmetry (27)");
   parallel::fill(exec_, boundaryFellBack_.view(), std::int32_t(0));
-  boundaryValues<Real>(exec_, kernel_, nv, volume_.cview(),
+  boundaryValues<Real>(exec_, kernel_, unmirrored(nv), volume_.cview(),
                        WallPressureInputs<Real>{c.kind, c.normal, c.rho, c.p, lapU_.cview(), wallAccel_.cview(), nu, g,
                                                 minEigenRatioB, settings_.wallViscousTerm},
                        SymmetryBoundaryInputs<Real>{c.kind, c.normal, c.p, c.velocity, minEigenRatioB, c.rho, g, covered_.cview()}, all,

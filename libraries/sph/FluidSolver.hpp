@@ -63,6 +63,7 @@
 #include "sph/FluidSolverSettings.hpp"
 #include "sph/Mat3.hpp"
 #include "sph/MirrorPartners.hpp"
+#include "sph/MirroredNeighbourView.hpp"
 #include "sph/NeighbourSearch.hpp"
 #include "sph/PeriodicBox.hpp"
 #include "sph/QuinticKernel.hpp"

@@ -28,6 +28,11 @@ struct FluidSolverSettings {
   double beta = 0.01; // shifting (17); 0: off
   bool profile = false;    // time each stage of the step (parallel::StageTimer; gcsphSolve -profile)
   bool shiftMirror = true; // (17) over mirror images in the box faces (Shifting.hpp)
+  // The fluid's sums at the symmetry planes (sphSchemes symmetryPlanes layer | mirror):
+  // false (layer): over the one layer of symmetry particles with (27)'s values, as NUMERICS.md
+  // 2.5; true (mirror): over the mirrored domain, every neighbour reflected in the near
+  // planes and the layer left out (MirroredNeighbourView.hpp says why).
+  bool mirrorSymmetryPlanes = false;
   double dt = 0;      // time step (24), fixed
   WallViscousTerm wallViscousTerm = WallViscousTerm::boundary; // the viscous term of (25)
   // grad^c u and lap^c u in their own neighbour pass after the correction pass (false:

@@ -112,11 +112,7 @@ template <class Real> struct CopyMirroredAcceleration {
     const Index j = partner[i];
     if (j < 0)
       return;
-    Vec3<Real> a = accel[j];
-    for (int c = 0; c < 3; ++c)
-      if (flips[i] & (1 << c))
-        a[c] = -a[c];
-    accel[i] = a;
+    accel[i] = reflected(accel[j], static_cast<unsigned>(flips[i]));
   }
 };
 

@@ -10,6 +10,15 @@
 
 namespace gcsph::sph {
 
+// v with its components along the axes of `axes` (bit a) negated: a vector's mirror image.
+template <class Real> GCSPH_HD inline Vec3<Real> reflected(Vec3<Real> v, unsigned axes)
+{
+  for (int a = 0; a < 3; ++a)
+    if ((axes >> a) & 1u)
+      v[a] = -v[a];
+  return v;
+}
+
 template <class Real> struct MirrorPlanes {
   int count = 0;
   int axis[6]{};

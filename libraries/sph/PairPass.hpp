@@ -13,6 +13,9 @@
 // is still called. Measured (tests/benchmarks/RESULTS.md, 2026-12-16): without the skip the
 // boundary passes (25) and (27) walked every fluid particle's ~100 neighbours for nothing
 // and cost as much as a fluid pass.
+// A neighbour view may hand a neighbour on with a fourth argument, the axes along which it
+// is a mirror image (MirroredNeighbourView.hpp): an evaluator whose pair reads vectors of j
+// has pairMirrored(acc, i, j, rij, r, axes), which reflects them; the others' pair serves.
 #include "parallel/Exec.hpp"
 #include "parallel/Macros.hpp"
 #include "parallel/ParallelFor.hpp"
@@ -39,8 +42,16 @@ struct PairPassFunctor {
     if constexpr (requires { bool(acc.active); })
       walk = acc.active;
     if (walk)
-      nv.forEachNeighbour(i, [&](Index j, const Vec3<Real>& rij, Real r2) {
-        if (r2 > Real(0)) eval.pair(acc, i, j, rij, std::sqrt(r2));
+      nv.forEachNeighbour(i, [&](Index j, const Vec3<Real>& rij, Real r2, unsigned mirrorAxes = 0u) {
+        if (!(r2 > Real(0)))
+          return;
+        if constexpr (requires { eval.pairMirrored(acc, i, j, rij, r2, mirrorAxes); }) {
+          if (mirrorAxes != 0u) {
+            eval.pairMirrored(acc, i, j, rij, std::sqrt(r2), mirrorAxes);
+            return;
+          }
+        }
+        eval.pair(acc, i, j, rij, std::sqrt(r2));
       });
     eval.finish(i, acc);
   }

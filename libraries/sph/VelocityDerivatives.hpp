@@ -26,6 +26,7 @@
 #include "parallel/Span.hpp"
 #include "parallel/Vec3.hpp"
 #include "sph/KernelConcept.hpp"
+#include "sph/MirrorPlanes.hpp"
 #include "sph/Mat3.hpp"
 #include "sph/OperatorFields.hpp"
 #include "sph/PairPass.hpp"
@@ -65,11 +66,16 @@ template <class Real, SphKernel K> struct VelocityDerivativesEvaluator {
   {
     return Accumulator{Mat3<Real>{}, Vec3<double>{}, Vec3<double>{}, u[i], fields.bhat[i]};
   }
-  GCSPH_HD void pair(Accumulator& acc, Index, Index j, const Vec3<Real>& rij, Real r) const
+  GCSPH_HD void pair(Accumulator& acc, Index i, Index j, const Vec3<Real>& rij, Real r) const
+  {
+    pairMirrored(acc, i, j, rij, r, 0u);
+  }
+  // j's mirror image (MirroredNeighbourView.hpp): u_j reflected along mirrorAxes.
+  GCSPH_HD void pairMirrored(Accumulator& acc, Index, Index j, const Vec3<Real>& rij, Real r, unsigned mirrorAxes) const
   {
     const Real vj = fields.volumes[j];
     const Real dw = kernel.dwdr(r);
-    const Vec3<Real> du = u[j] - acc.ui;
+    const Vec3<Real> du = reflected(u[j], mirrorAxes) - acc.ui;
     acc.g.addOuter((vj * dw / r) * rij, du);
     const Real invR = Real(1) / r;
     const Vec3<Real> e = rij * invR;

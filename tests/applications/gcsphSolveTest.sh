@@ -176,6 +176,19 @@ check "wallViscousTerm fluidMean and boundary give different wall pressures" $?
 refusedChoice viscBad wallViscousTerm fluid fluidMean
 check "unknown wallViscousTerm is an error listing the choices" $?
 
+# sphSchemes symmetryPlanes: the fluid's sums at the symmetry z planes over the layer
+# (default) or the mirrored domain (sph/MirroredNeighbourView.hpp): another run, logged;
+# an unknown choice is refused.
+newCase "$work/mirror"
+setKey "$work/mirror/system/sphSchemes" symmetryPlanes mirror
+"$solve" -case "$work/mirror" > "$work/mirror/log" 2>&1 && grep -qE "symmetryPlanes +mirror" "$work/mirror/log" &&
+    grep -qE "symmetryPlanes +layer +\(default\)" "$work/one/log"
+check "symmetryPlanes mirror runs and is logged" $?
+! cmp -s "$work/one/postProcessing/diagnostics/0/diagnostics.dat" "$work/mirror/postProcessing/diagnostics/0/diagnostics.dat"
+check "symmetryPlanes mirror gives another run" $?
+refusedChoice mirrorBad symmetryPlanes mirrored layer
+check "unknown symmetryPlanes is an error listing the choices" $?
+
 # sphSchemes velocityDerivatives: grad u and lap u in their own pass (default) or inside the
 # correction pass: a choice of speed, the same run to round-off (kinetic energy at 0.01).
 newCase "$work/velCorr"

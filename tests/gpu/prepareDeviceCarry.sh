@@ -15,7 +15,7 @@ cmake --preset cuda-device > /dev/null
 # scripts (a whole build of the preset takes twice as long on a 2-core machine).
 targets=(gcsphSolve gcsphFillFluid gcsphDictionary gcsphCheckParticles gcsphMeshSolids gcsphSample deviceBandwidth
          gcsphCloudIOTest gcsphHostMirrorTest gcsphNeighbourSearchTests gcsphParticleStoreTest sphNeighbourListSkinTest parallelSumByKeyTest
-         parallelTests solidsCoupledSolverTest solidsCouplingKernelsTest solidsCoveredSymmetryParticlesTest sphFluidStepTest sphMirrorPartnersTest
+         parallelTests solidsCoupledSolverTest solidsCouplingKernelsTest solidsCoveredSymmetryParticlesTest sphFluidStepTest sphMirrorPartnersTest sphMirroredNeighbourViewTest
          sphOperatorsTest sphSolverTest gcsphOperatorBenchmark gcsphNeighbourBenchmark gcsphParallelBenchmark
          ${GCSPH_DEVICE_EXTRA_TARGETS:-})
 cmake --build --preset cuda-device -j "${GCSPH_JOBS:-2}" --target "${targets[@]}"

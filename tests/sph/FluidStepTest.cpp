@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <gtest/gtest.h>
 #include <optional>
@@ -579,6 +580,31 @@ TEST_P(FluidStep, AWallImageWithoutAPartnerIsNamed)
     EXPECT_NE(what.find("lies beyond a symmetry face"), std::string::npos) << what;
     EXPECT_NE(what.find("mirror image"), std::string::npos) << what;
   }
+}
+
+// symmetryPlanes mirror (MirroredNeighbourView.hpp; its own test checks the sums against an
+// explicitly mirrored domain): on the test cavity between symmetry z faces, 6 layers thick,
+// the run goes 100 steps stably, differs from the layer's run (the setting reaches the
+// passes) and stays close to it (the same flow): kinetic energy within 2 %.
+TEST_P(FluidStep, MirroredSymmetryPlanesRunTheCavityCloseToTheLayer)
+{
+  const double delta0 = 0.05;
+  const geometry::BoxDomain d = test::cavity({1, 1, 0.3});
+  double energy[2] = {0, 0};
+  for (const bool mirror : {false, true}) {
+    sph::FluidSolverSettings s = test::cavitySettings(d, delta0);
+    s.mirrorSymmetryPlanes = mirror;
+    sph::FluidSolver<double> solver(exec(), s, test::boxStore(d, delta0, 1000));
+    for (int k = 0; k < 100; ++k) {
+      solver.step();
+      const auto bad = solver.checkStability();
+      ASSERT_FALSE(bad.has_value()) << (mirror ? "mirror" : "layer") << " step " << k + 1 << ": " << bad->reason;
+    }
+    energy[mirror ? 1 : 0] = solver.diagnostics().kineticEnergy;
+  }
+  std::printf("[mirror planes] kinetic energy after 100 steps: layer %.9g J, mirror %.9g J\n", energy[0], energy[1]);
+  EXPECT_NE(energy[0], energy[1]);
+  EXPECT_NEAR(energy[1], energy[0], 0.02 * energy[0]);
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, FluidStep, ::testing::ValuesIn(test::allBackends()), test::backendParamName);

@@ -36,3 +36,8 @@ gcsph_add_test(sphNeighbourListSkinTest
 gcsph_add_test(sphMirrorPartnersTest
   KERNEL_SOURCES ${CMAKE_CURRENT_LIST_DIR}/MirrorPartnersTest.cpp
   DEPENDS gcsph::sph gcsph::particles gcsph::geometry gcsph::parallel gcsph::core)
+# The fluid passes over whole mirror images at the symmetry planes equal those over the
+# explicitly mirrored domain (sph/MirroredNeighbourView.hpp; a kernel source).
+gcsph_add_test(sphMirroredNeighbourViewTest
+  KERNEL_SOURCES ${CMAKE_CURRENT_LIST_DIR}/MirroredNeighbourViewTest.cpp
+  DEPENDS gcsph::sph gcsph::particles gcsph::geometry gcsph::parallel gcsph::core)

@@ -86,7 +86,7 @@ SolveControl readSolveControl(const CaseDictionaries& d)
   s.checkKeys({"kernel", "support", "gradientCorrection", "laplacianCorrection", "massCorrection", "shifting",
                "courantFactor", "expectedMaxSpeed", "minEigenRatioB", "minPivotRatioBhat", "wallViscousTerm",
                "velocityDerivatives", "correctionTensors", "neighbourCellsPerSupport", "neighbourList",
-               "neighbourListSkin", "specialisedKernels"});
+               "neighbourListSkin", "specialisedKernels", "symmetryPlanes"});
   s.getEnumOrDefault("kernel", {"quintic"}, "quintic");
   c.fluid.support = s.getOrDefault<double>("support", 3.0);
   positive(s, "support", c.fluid.support);
@@ -114,6 +114,8 @@ SolveControl readSolveControl(const CaseDictionaries& d)
                               : w == "fluidMean" ? sph::WallViscousTerm::fluidMean
                                                  : sph::WallViscousTerm::none;
   }
+  // The fluid's sums at the symmetry planes (FluidSolverSettings::mirrorSymmetryPlanes).
+  c.fluid.mirrorSymmetryPlanes = s.getEnumOrDefault("symmetryPlanes", {"layer", "mirror"}, "layer") == "mirror";
   // Where grad^c u and lap^c u are summed (FluidSolverSettings::velocityInCorrectionPass):
   // the same to round-off, a choice of speed per back-end.
   c.fluid.velocityInCorrectionPass =
