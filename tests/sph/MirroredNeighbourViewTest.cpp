@@ -100,21 +100,17 @@ Results passes(const parallel::Exec& exec, const Particles& s, const sph::Period
   sph::continuityRate<double>(exec, kernel, nv, fields,
                               {k.cview(), rho.cview(), gradU.cview(), a.cview(), l1.cview(), 1.0, 1e-3}, all,
                               drhodt.view());
-  Results sorted{b.toHost(), bhat.toHost(), gradU.toHost(), lapU.toHost(), gradP.toHost(), l1.toHost(), drhodt.toHost()};
   std::vector<Index> order(static_cast<std::size_t>(n));
   parallel::copyBytes(parallel::Backend::cpu, order.data(), exec.backend, perm.data(), order.size() * sizeof(Index));
-  Results r = sorted;
-  for (Index q = 0; q < n; ++q) { // sorted slot q holds particle order[q]
-    const std::size_t o = std::size_t(order[std::size_t(q)]), t = std::size_t(q);
-    r.b[o] = sorted.b[t];
-    r.bhat[o] = sorted.bhat[t];
-    r.gradU[o] = sorted.gradU[t];
-    r.lapU[o] = sorted.lapU[t];
-    r.gradP[o] = sorted.gradP[t];
-    r.l1[o] = sorted.l1[t];
-    r.drhodt[o] = sorted.drhodt[t];
-  }
-  return r;
+  // Sorted slot q holds particle order[q]: back to the order of s.
+  const auto unsorted = [&](const auto& array) {
+    const auto sorted = array.toHost();
+    auto out = sorted;
+    for (std::size_t q = 0; q < sorted.size(); ++q) out[std::size_t(order[q])] = sorted[q];
+    return out;
+  };
+  return Results{unsorted(b), unsorted(bhat), unsorted(gradU), unsorted(lapU), unsorted(gradP), unsorted(l1),
+                 unsorted(drhodt)};
 }
 
 double relDiff(double x, double y) { return std::abs(x - y) / std::max(1.0, std::abs(y)); }
