@@ -6,7 +6,8 @@
 // there, a body through it has only its explicit images (solids/SymmetryPlaneImages.hpp),
 // and the wall's images beside an empty far side let a checkerboard grow along the
 // wall/symmetry edges (geometry/WallImages.hpp). This view wraps a neighbour view so that
-// a FLUID particle i within R of a plane sees the mirrored domain itself: every neighbour j
+// a particle i within R of a plane (fluid, or a wall or body particle: not the symmetry
+// layer) sees the mirrored domain itself: every neighbour j
 // and its reflections in each near plane and each pair and triple of near planes on
 // distinct axes (edges, corners), and i's own reflections; the symmetry layer and the
 // explicit images beyond the planes (boundary particles beyond a plane) are left out,
@@ -14,8 +15,8 @@
 // edge row) is its own image there and is not handed on twice. A reflected neighbour is handed
 // to the callback with a fourth argument, the axes (bit a) along which its vectors change
 // sign (PairPass.hpp passes it to the evaluator's pairMirrored, which reflects u_j or a_j);
-// scalars (V, p, rho) are the same. Other particles (boundary ones, and fluid farther than
-// R from every plane) see the wrapped view unchanged.
+// scalars (V, p, rho) are the same. Symmetry particles, and particles farther than R from
+// every plane, see the wrapped view unchanged.
 // Whether the boundary particles' own sums (B, grad u, grad p; not the boundary values (25),
 // (27), which have their own images of the fluid, BoundaryValues.hpp) see the mirrored domain
 // too: they do here (a wall particle beside a plane then gets its a = grad p / rho, which
