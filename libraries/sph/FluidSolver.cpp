@@ -263,8 +263,9 @@ FluidSolver<Real>::FluidSolver(const parallel::Exec& exec, const FluidSolverSett
 
 template <class Real> void FluidSolver<Real>::evaluateRates()
 {
-  // With symmetryPlanes mirror the fluid's sums run over the mirrored domain
-  // (MirroredNeighbourView.hpp); boundary particles see the list as it is.
+  // With symmetryPlanes mirror the sums of every particle but the symmetry layer run over the
+  // mirrored domain (MirroredNeighbourView.hpp); the boundary values (25), (27) over the list
+  // as it is, with their own images of the fluid (BoundaryValues.hpp).
   const MirrorPlanes<Real> planes = mirrorPlanes(store_.position().cview());
   const bool mirrored = settings_.mirrorSymmetryPlanes && planes.count > 0;
   const Real reach = static_cast<Real>(settings_.support * settings_.delta0);
