@@ -30,9 +30,10 @@
 // default) [0.9983, 1.0028] at 20 ms and a stop at 51 ms beneath a sphere; with the wall
 // images of geometry/WallImages.hpp and the layer a stop at 30 ms at such an edge. So the
 // fluid seeing the wall go on beyond the plane, in any form, lets the edge mode grow; what
-// in the wall's values there feeds it is not found yet. Hence sphSchemes symmetryPlanes
-// layer by default, mirror an experimental choice (its sums are exact: the test against the
-// explicitly mirrored domain).
+// in the wall's values there feeds it is not found yet; the mass correction damps it (with
+// Gamma 10 instead of 1 the layer, the wall images and this view ran alike to 50 ms in that
+// box). Hence sphSchemes symmetryPlanes layer by default, mirror an experimental choice
+// (its sums are exact: the test against the explicitly mirrored domain).
 // Why the list holds every image: x_i and x_j lie on the fluid's side of each plane, and for
 // the reflection M in it |x_i - M x_j| >= |x_i - x_j| (Shifting.hpp has the argument, also
 // for compositions), so an image within R comes from a neighbour within R.
