@@ -32,7 +32,8 @@
 // at 20 ms and a stop at 30 ms; without them [0.9983, 1.0028] at 20 ms and a stop only at
 // 51 ms beneath a sphere; the first image row alone (reach 0.6 delta0) gave the images'
 // run; Gamma 0 made it grow faster ([0.987, 1.015] at 15 ms), shifting off changed nothing,
-// Gamma 10 damped it (the images' run then as the layer's to 50 ms, rho/rho0 [1.0003, 1.0061]).
+// Gamma 10 damped it (the images' run then as the layer's to 40 ms, the run's end:
+// rho/rho0 within [0.9999, 1.0053] for both).
 // On the GPU (H200, delta0 2.5e-4) the images carried tutorials/settlingCylinder -coarse
 // from its stop at 0.228 s (the corner of the x = 0 wall, the top wall and the z = 0 plane)
 // to 0.258 s, where it stopped at such an edge (x = L wall, z = B plane), and stopped

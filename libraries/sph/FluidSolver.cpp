@@ -384,16 +384,7 @@ template <class Real> void FluidSolver<Real>::checkMirrorPartners() const
 template <class Real>
 MirrorPlanes<Real> FluidSolver<Real>::mirrorPlanes(parallel::Span<const Vec3<Real>> positions) const
 {
-  MirrorPlanes<Real> m;
-  for (int f = 0; f < 6; ++f) {
-    if (!settings_.symmetryFace[static_cast<std::size_t>(f)])
-      continue;
-    const int a = f / 2;
-    m.axis[m.count] = a;
-    m.coordinate[m.count] = static_cast<Real>(f % 2 == 0 ? settings_.lower[a] : settings_.upper[a]);
-    m.side[m.count] = f % 2 == 0 ? Real(1) : Real(-1);
-    ++m.count;
-  }
+  MirrorPlanes<Real> m = mirrorPlanesOf<Real>(settings_.symmetryFace, settings_.lower, settings_.upper);
   m.positions = positions;
   return m;
 }

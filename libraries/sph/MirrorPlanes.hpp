@@ -8,6 +8,8 @@
 #include "parallel/Span.hpp"
 #include "parallel/Vec3.hpp"
 
+#include <array>
+
 namespace gcsph::sph {
 
 // v with its components along the axes of `axes` (bit a) negated: a vector's mirror image.
@@ -25,6 +27,15 @@ template <class Real> struct MirrorPlanes {
   Real coordinate[6]{};
   Real side[6]{}; // +1: the fluid at x[axis] > coordinate; -1: below it
   parallel::Span<const Vec3<Real>> positions{}; // of every particle, as the neighbour list's
+
+  // Whether y lies beyond any plane (on its side away from the fluid) by more than tolerance.
+  GCSPH_HD bool beyond(const Vec3<Real>& y, Real tolerance) const
+  {
+    for (int m = 0; m < count; ++m)
+      if ((y[axis[m]] - coordinate[m]) * side[m] < -tolerance)
+        return true;
+    return false;
+  }
 
   // Reflects y into the fluid's side of every plane it lies beyond by more than tolerance,
   // again until it lies beyond none (an image of an image in a slab thinner than the
@@ -54,5 +65,24 @@ template <class Real> struct MirrorPlanes {
     return beyond;
   }
 };
+
+// The planes of the faces flagged in symmetryFace (xMin, xMax, yMin, yMax, zMin, zMax) of the
+// box [lower, upper]; positions empty (the caller sets them where it reads them).
+template <class Real>
+MirrorPlanes<Real> mirrorPlanesOf(const std::array<bool, 6>& symmetryFace, const Vec3<double>& lower,
+                                  const Vec3<double>& upper)
+{
+  MirrorPlanes<Real> m;
+  for (int f = 0; f < 6; ++f) {
+    if (!symmetryFace[static_cast<std::size_t>(f)])
+      continue;
+    const int a = f / 2;
+    m.axis[m.count] = a;
+    m.coordinate[m.count] = static_cast<Real>(f % 2 == 0 ? lower[a] : upper[a]);
+    m.side[m.count] = f % 2 == 0 ? Real(1) : Real(-1);
+    ++m.count;
+  }
+  return m;
+}
 
 } // namespace gcsph::sph

@@ -25,14 +25,14 @@
 // Measured (2026-12-25, CPU, float; multiParticle's spheres in the quick 10 x 14 x 8 mm box
 // at delta0 5e-4, dt 2e-5, symmetry x faces, walls elsewhere): NOT a cure for the
 // wall/symmetry edges. With the mirrored sums the run stopped at 21 ms at the x = L plane /
-// z = B wall edge (rho/rho0 within [0.948, 1.054] at 20 ms), the same with the boundary
+// z = B wall edge (rho/rho0 within [0.948, 1.054] at 20 ms), at 18.5 ms with the boundary
 // values' own fluid images off (rho/rho0 [0.995, 1.0097] at 15 ms); with the layer (the
 // default) [0.9983, 1.0028] at 20 ms and a stop at 51 ms beneath a sphere; with the wall
 // images of geometry/WallImages.hpp and the layer a stop at 30 ms at such an edge. So the
 // fluid seeing the wall go on beyond the plane, in any form, lets the edge mode grow; what
 // in the wall's values there feeds it is not found yet; the mass correction damps it (with
-// Gamma 10 instead of 1 the layer, the wall images and this view ran alike to 50 ms in that
-// box). Hence sphSchemes symmetryPlanes layer by default, mirror an experimental choice
+// Gamma 10 instead of 1 the layer and this view ran alike to 60 ms, the end of those runs,
+// rho/rho0 within [1.0016, 1.0106] there; the wall images with it to 40 ms, their end). Hence sphSchemes symmetryPlanes layer by default, mirror an experimental choice
 // (its sums are exact: the test against the explicitly mirrored domain).
 // Why the list holds every image: x_i and x_j lie on the fluid's side of each plane, and for
 // the reflection M in it |x_i - M x_j| >= |x_i - x_j| (Shifting.hpp has the argument, also
@@ -104,7 +104,7 @@ template <class Real, class NV> struct MirroredNeighbourView {
       const particles::ParticleKind kj = kind[j];
       if (kj == particles::ParticleKind::symmetry)
         return; // the reflections stand for the layer
-      if (kj != particles::ParticleKind::fluid && beyondAPlane(xi - rij))
+      if (kj != particles::ParticleKind::fluid && planes.beyond(xi - rij, tolerance))
         return; // an explicit image: its partner's reflection stands for it
       f(j, rij, r2);
       images(j, rij);
@@ -112,14 +112,6 @@ template <class Real, class NV> struct MirroredNeighbourView {
     images(i, Vec3<Real>{}); // x_i's own reflections (i is not its own neighbour)
   }
 
-private:
-  GCSPH_HD bool beyondAPlane(const Vec3<Real>& x) const
-  {
-    for (int m = 0; m < planes.count; ++m)
-      if ((x[planes.axis[m]] - planes.coordinate[m]) * planes.side[m] < -tolerance)
-        return true;
-    return false;
-  }
 };
 
 // The wrapped view (the boundary values (25), (27) have their own images of the fluid,

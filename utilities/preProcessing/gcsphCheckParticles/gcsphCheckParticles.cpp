@@ -27,12 +27,14 @@
 #include "sph/CorrectedGradient.hpp"
 #include "sph/CorrectedLaplacian.hpp"
 #include "sph/CorrectionTensors.hpp"
+#include "sph/MirrorPartners.hpp"
 #include "sph/MorrisLaplacian.hpp"
 #include "sph/NeighbourSearch.hpp"
 #include "sph/QuinticKernel.hpp"
 #include "sph/RawGradient.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -172,16 +174,12 @@ int check(const Options& opt, const core::Dictionary& particleDict, const core::
   // (sph/MirrorPartners.hpp), so their own corrections neither count as fallbacks nor enter
   // the tolerances (one far beyond a plane has few neighbours).
   constexpr int imageRow = particles::lastParticleKind + 1;
+  std::array<bool, 6> symmetryFace{};
+  for (int f = 0; f < 6; ++f)
+    symmetryFace[std::size_t(f)] = domain.faces[std::size_t(f)].type == geometry::FaceCondition::symmetry;
+  const sph::MirrorPlanes<double> planes = sph::mirrorPlanesOf<double>(symmetryFace, domain.min, domain.max);
   const auto isImage = [&](Index i) {
-    if (kinds[i] == particles::ParticleKind::fluid || kinds[i] == particles::ParticleKind::symmetry) return false;
-    const Vec3d x = xh[i].template cast<double>();
-    for (int f = 0; f < 6; ++f) {
-      if (domain.faces[f].type != geometry::FaceCondition::symmetry) continue;
-      const int a = f / 2;
-      const double beyond = f % 2 == 0 ? domain.min[a] - x[a] : x[a] - domain.max[a];
-      if (beyond > 1e-3 * delta0) return true;
-    }
-    return false;
+    return sph::mayHaveMirrorPartner(kinds[i]) && planes.beyond(xh[i].template cast<double>(), 1e-3 * delta0);
   };
   KindReport reports[imageRow + 1];
   for (Index i = 0; i < n; ++i) {
